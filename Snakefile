@@ -1,0 +1,19 @@
+# The SPAM phase-stability study: Hoover & Hoover (2005), reproduced and extended.
+# Run `snakemake --cores 2`; the configuration is config/config.yaml (schema: config/schema.yaml).
+
+
+configfile: "config/config.yaml"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/lattice_sums.smk"
+include: "workflow/rules/validation.smk"
+
+
+report: "workflow/report/workflow.rst"
+
+
+rule all:
+    default_target: True
+    input:
+        all_outputs(),

@@ -1,0 +1,56 @@
+"""Atomic output: write to a temporary file beside the target, then rename over it.
+
+An interrupted job therefore never leaves a half-written dataset, report or figure.
+"""
+
+import json
+import os
+import tempfile
+from contextlib import contextmanager
+from pathlib import Path
+
+
+@contextmanager
+def atomic_path(path):
+    """Yield a temporary path in the target's folder; rename it to `path` on success."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=path.suffix, dir=path.parent)
+    os.close(fd)
+    try:
+        yield tmp
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+
+
+def atomic_write_text(path, text):
+    """Write `text` to `path` atomically."""
+    with atomic_path(path) as tmp:
+        Path(tmp).write_text(text)
+
+
+def write_dataset(ds, path):
+    """Write an xarray Dataset to netCDF atomically."""
+    with atomic_path(path) as tmp:
+        ds.to_netcdf(tmp)
+
+
+def figure_metadata(fmt, provenance):
+    """Provenance as matplotlib savefig metadata: PNG text chunks, or the PDF Subject field."""
+    text = json.dumps(provenance, sort_keys=True)
+    if fmt == "png":
+        return {"Software": f"spamcore {provenance.get('spamcore_version', '')}",
+                "Description": text}
+    if fmt == "pdf":
+        return {"Subject": text, "CreationDate": None}
+    return {}
+
+
+def save_figure(fig, paths, provenance=None):
+    """Save a figure to each path (format from the suffix) with provenance, atomically."""
+    for path in paths:
+        fmt = Path(path).suffix.lstrip(".")
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp, format=fmt, metadata=figure_metadata(fmt, provenance or {}))

@@ -1,0 +1,107 @@
+"""Perfect two-dimensional lattices at number density 1.
+
+Each lattice is given by a rectangular conventional cell (lx × ly, holding `basis`
+sites) and by its primitive cell (vectors a1, a2 and the primitive basis):
+
+* square:      spacing a = 1, one site per primitive cell;
+* triangular:  spacing a = (2/√3)^½ (six nearest neighbours), one site per primitive cell;
+* hexagonal:   the honeycomb, bond b = (4/(3√3))^½ (three nearest neighbours), two sites
+  per primitive cell.
+
+Areas are chosen so that (sites per cell)/(cell area) = 1.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+LATTICES = ("square", "triangular", "hexagonal")
+
+
+@dataclass(frozen=True)
+class Lattice:
+    """A periodic lattice: rectangular cell, its basis, and the primitive description."""
+
+    name: str
+    cell: tuple  # (lx, ly) of the rectangular conventional cell
+    basis: np.ndarray  # (nb, 2) site positions inside the rectangular cell
+    primitive_vectors: np.ndarray  # (2, 2) rows a1, a2
+    primitive_basis: np.ndarray  # (nbp, 2) site positions in the primitive cell
+    nearest_neighbour_distance: float
+
+    @property
+    def number_density(self):
+        """Sites per unit area, len(basis)/(lx ly); 1 for every lattice here."""
+        return len(self.basis) / (self.cell[0] * self.cell[1])
+
+
+def _square():
+    a = 1.0
+    return Lattice(
+        "square",
+        (a, a),
+        np.array([[0.5 * a, 0.5 * a]]),
+        np.array([[a, 0.0], [0.0, a]]),
+        np.array([[0.0, 0.0]]),
+        a,
+    )
+
+
+def _triangular():
+    a = np.sqrt(2.0 / np.sqrt(3.0))
+    s = np.sqrt(3.0) * a
+    return Lattice(
+        "triangular",
+        (a, s),
+        np.array([[0.25 * a, 0.25 * s], [0.75 * a, 0.75 * s]]),
+        np.array([[a, 0.0], [0.5 * a, 0.5 * s]]),
+        np.array([[0.0, 0.0]]),
+        a,
+    )
+
+
+def _hexagonal():
+    b = np.sqrt(4.0 / (3.0 * np.sqrt(3.0)))
+    s = np.sqrt(3.0) * b
+    return Lattice(
+        "hexagonal",
+        (s, 3.0 * b),
+        np.array([[0.25 * s, 0.25 * b], [0.25 * s, 1.25 * b], [0.75 * s, 1.75 * b],
+                  [0.75 * s, 2.75 * b]]),
+        np.array([[s, 0.0], [0.5 * s, 1.5 * b]]),
+        np.array([[0.0, 0.0], [0.0, b]]),
+        b,
+    )
+
+
+_BUILDERS = {"square": _square, "triangular": _triangular, "hexagonal": _hexagonal}
+
+
+def lattice(name):
+    """The named lattice; a clear error for an unknown name."""
+    try:
+        return _BUILDERS[name]()
+    except KeyError:
+        raise ValueError(f"lattice must be one of {list(LATTICES)}, got {name!r}") from None
+
+
+def positions(name, nx, ny):
+    """Sites of nx × ny rectangular cells and the periodic box (lx nx, ly ny).
+
+    Site k of cell (ix, iy) is at basis[k] + (ix lx, iy ly); sites are ordered cell by
+    cell (ix fastest), so the first len(basis) rows are the basis of cell (0, 0).
+    """
+    if int(nx) != nx or int(ny) != ny or nx < 1 or ny < 1:
+        raise ValueError(f"cells must be positive integers, got nx={nx!r}, ny={ny!r}")
+    lat = lattice(name)
+    lx, ly = lat.cell
+    iy, ix = np.meshgrid(np.arange(ny), np.arange(nx), indexing="ij")
+    origins = np.column_stack([ix.ravel() * lx, iy.ravel() * ly])
+    pos = (origins[:, None, :] + lat.basis[None, :, :]).reshape(-1, 2)
+    return pos, np.array([nx * lx, ny * ly])
+
+
+def cells_for_range(name, h):
+    """Smallest (nx, ny) whose periodic box is longer than 2h in both directions."""
+    lx, ly = lattice(name).cell
+    return int(np.floor(2.0 * h / lx)) + 1, int(np.floor(2.0 * h / ly)) + 1

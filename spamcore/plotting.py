@@ -1,0 +1,89 @@
+"""Figures of the study, drawn as the paper describes them (matplotlib, PNG and PDF).
+
+Each `figN_*` function takes a Dataset and returns a matplotlib Figure; `save_figure`
+in `spamcore.io` writes it.  Lucy's function is the left panel (the paper's figure),
+the smoother function the right panel (our companion).
+"""
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+STYLE = {
+    "figure.figsize": (7.0, 3.2),
+    "font.size": 9,
+    "axes.labelsize": 9,
+    "legend.fontsize": 8,
+    "lines.linewidth": 1.3,
+    "savefig.dpi": 200,
+    "savefig.bbox": "tight",
+}
+LATTICE_STYLE = {
+    "square": {"color": "tab:blue", "linestyle": "-"},
+    "triangular": {"color": "tab:orange", "linestyle": "--"},
+    "hexagonal": {"color": "tab:green", "linestyle": "-."},
+}
+KERNEL_TITLE = {"lucy": "Lucy's weight function", "smooth": "smoother weight function"}
+
+
+def _panels(ds, nrows=1, height=3.2):
+    """Figure with one column per kernel in ds (shared x = h)."""
+    with plt.rc_context(STYLE):
+        fig, axes = plt.subplots(nrows, ds.sizes["kernel"], figsize=(7.0, height),
+                                 sharex=True, squeeze=False, layout="constrained")
+    for col, kernel in enumerate(ds.kernel.values):
+        axes[0, col].set_title(KERNEL_TITLE.get(str(kernel), str(kernel)), fontsize=9)
+        axes[-1, col].set_xlabel("range of the weight function h  [(V/N)$^{1/2}$]")
+    return fig, axes
+
+
+def _lattice_curves(ax, da):
+    for lat in da.lattice.values:
+        ax.plot(da.h, da.sel(lattice=lat), label=str(lat), **LATTICE_STYLE.get(str(lat), {}))
+
+
+def fig1_density(ds):
+    """Site density ρ_i = Σ_j m w_ij against h for the three lattices (true density 1)."""
+    fig, axes = _panels(ds)
+    for col, kernel in enumerate(ds.kernel.values):
+        ax = axes[0, col]
+        _lattice_curves(ax, ds.density.sel(kernel=kernel))
+        ax.axhline(1.0, color="0.6", linewidth=0.8)
+        ax.set_ylabel(r"site density $\rho_i$  [$m/(V/N)$]")
+    axes[0, 0].legend(frameon=False)
+    return fig
+
+
+def fig2_einstein(ds):
+    """Einstein force constant: lattice sums and the integrated estimate, and their ratio."""
+    fig, axes = _panels(ds, nrows=2, height=5.2)
+    for col, kernel in enumerate(ds.kernel.values):
+        sel = ds.sel(kernel=kernel)
+        top, bottom = axes[0, col], axes[1, col]
+        _lattice_curves(top, sel.kappa_einstein)
+        top.plot(sel.h, sel.kappa_integrated, color="k", linestyle=":", label="integrated")
+        top.set_ylabel(r"$\kappa_{\rm Einstein}$  [$m^2 (V/N)^{-3}$]")
+        _lattice_curves(bottom, sel.kappa_einstein / sel.kappa_integrated)
+        bottom.axhline(1.0, color="k", linestyle=":", linewidth=1.0)
+        bottom.set_ylabel(r"$\kappa_{\rm Einstein}$ / integrated estimate")
+    axes[0, 0].legend(frameon=False)
+    return fig
+
+
+def fig3_bulk_modulus(ds):
+    """Bulk modulus B = C11 + C12 = 2 C11 against h for the three lattices."""
+    fig, axes = _panels(ds)
+    for col, kernel in enumerate(ds.kernel.values):
+        ax = axes[0, col]
+        _lattice_curves(ax, ds.bulk_modulus.sel(kernel=kernel))
+        ax.set_ylabel(r"bulk modulus $B = C_{11} + C_{12}$  [$m^2 (V/N)^{-3}$]")
+    axes[0, 0].legend(frameon=False)
+    return fig
+
+
+FIGURES = {
+    "fig1_density": fig1_density,
+    "fig2_einstein": fig2_einstein,
+    "fig3_bulk_modulus": fig3_bulk_modulus,
+}

@@ -1,0 +1,60 @@
+# Helpers shared by all rule files (configuration checks, paths, the list of outputs).
+
+import jsonschema
+import yaml
+from snakemake.utils import validate
+
+SCHEMA = workflow.source_path("../../config/schema.yaml")
+LATTICE_FIGURES = ["fig1_density", "fig2_einstein", "fig3_bulk_modulus"]
+
+
+def config_error(error):
+    """One-line message naming the config key of a jsonschema error."""
+    key = ".".join(str(p) for p in error.absolute_path) or "(top level)"
+    return f"config error at '{key}': {error.message}"
+
+
+def check_config(config):
+    """Refuse a bad config before any job runs: schema errors, then relations between keys."""
+    with open(SCHEMA) as f:
+        schema = yaml.safe_load(f)
+    errors = sorted(
+        jsonschema.Draft202012Validator(schema).iter_errors(config),
+        key=lambda e: list(e.absolute_path),
+    )
+    if errors:
+        raise WorkflowError(config_error(errors[0]))
+    validate(config, SCHEMA)  # fills in the schema's defaults
+    grid = config["lattice_sums"]["h"]
+    if not grid["max"] > grid["min"]:
+        raise WorkflowError(
+            "config error at 'lattice_sums.h': max must be greater than min, "
+            f"got min={grid['min']}, max={grid['max']}"
+        )
+
+
+check_config(config)
+
+
+def core(*modules):
+    """Source files of the spamcore modules behind a rule (editing one reruns it)."""
+    return [workflow.source_path(f"../../spamcore/{m}.py") for m in modules]
+
+
+def log_path(name):
+    return f"logs/{name}.log"
+
+
+def benchmark_path(name):
+    return f"logs/benchmarks/{name}.tsv"
+
+
+def all_outputs():
+    """Every figure, dataset and report of the study."""
+    return (
+        expand(
+            "results/figures/{figure}.{ext}", figure=LATTICE_FIGURES, ext=["png", "pdf"]
+        )
+        + expand("results/reports/{figure}.json", figure=LATTICE_FIGURES)
+        + ["results/reports/validation.md"]
+    )
