@@ -1,5 +1,7 @@
 # Helpers shared by all rule files (configuration checks, paths, the list of outputs).
 
+import sys
+
 import jsonschema
 import yaml
 from snakemake.utils import validate
@@ -9,9 +11,17 @@ LATTICE_FIGURES = ["fig1_density", "fig2_einstein", "fig3_bulk_modulus"]
 
 
 def config_error(error):
-    """One-line message naming the config key of a jsonschema error."""
+    """One-line message naming the config key of a jsonschema error and what is allowed."""
     key = ".".join(str(p) for p in error.absolute_path) or "(top level)"
-    return f"config error at '{key}': {error.message}"
+    message = error.message
+    if error.validator == "additionalProperties":
+        message += f"; allowed keys: {', '.join(error.schema['properties'])}"
+    return f"config error at '{key}': {message}"
+
+
+def refuse(message):
+    """Stop before any job runs, with a one-line message."""
+    sys.exit(message)
 
 
 def check_config(config):
@@ -23,11 +33,11 @@ def check_config(config):
         key=lambda e: list(e.absolute_path),
     )
     if errors:
-        raise WorkflowError(config_error(errors[0]))
+        refuse(config_error(errors[0]))
     validate(config, SCHEMA)  # fills in the schema's defaults
     grid = config["lattice_sums"]["h"]
     if not grid["max"] > grid["min"]:
-        raise WorkflowError(
+        refuse(
             "config error at 'lattice_sums.h': max must be greater than min, "
             f"got min={grid['min']}, max={grid['max']}"
         )

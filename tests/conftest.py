@@ -1,0 +1,60 @@
+"""Shared fixtures: a copy of the workflow in a temporary folder, run with a tiny config."""
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+TINY_CONFIG = {
+    "lattice_sums": {
+        "kernels": ["lucy", "smooth"],
+        "lattices": ["square", "triangular", "hexagonal"],
+        "h": {"min": 2.0, "max": 5.0, "count": 31},
+        "mass": 1.0,
+    },
+}
+
+
+def copy_workflow(dest):
+    """Copy the Snakefile, rules, scripts, config, profile and core sources to dest."""
+    for item in ("Snakefile", "workflow", "config", "profiles", "spamcore"):
+        src = ROOT / item
+        if src.is_dir():
+            shutil.copytree(src, dest / item, ignore=shutil.ignore_patterns("__pycache__"))
+        else:
+            shutil.copy2(src, dest / item)
+    return dest
+
+
+def write_config(workdir, config):
+    (workdir / "config" / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
+
+
+def snakemake(workdir, *args, check=True):
+    """Run the snakemake of this interpreter's environment in workdir."""
+    cmd = [sys.executable, "-m", "snakemake", "--cores", "2", *args]
+    result = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True)
+    if check and result.returncode != 0:
+        raise AssertionError(f"snakemake {args} failed:\n{result.stdout}\n{result.stderr}")
+    return result
+
+
+@pytest.fixture
+def workdir(tmp_path):
+    """A fresh copy of the workflow with the tiny config."""
+    copy_workflow(tmp_path)
+    write_config(tmp_path, TINY_CONFIG)
+    return tmp_path
+
+
+@pytest.fixture(scope="session")
+def tiny_run(tmp_path_factory):
+    """The workflow run once on the tiny config (shared by the end-to-end tests)."""
+    work = copy_workflow(tmp_path_factory.mktemp("tiny_run"))
+    write_config(work, TINY_CONFIG)
+    snakemake(work)
+    return work

@@ -1,0 +1,92 @@
+"""Weight functions: normalisation, compact support, analytic derivatives, κ integral."""
+
+import numpy as np
+import pytest
+from numba import njit
+from scipy.integrate import quad
+
+from spamcore import kernels
+from spamcore.lattice_sums import einstein_constant_quadrature
+
+KERNELS = kernels.KERNELS
+
+
+@pytest.mark.parametrize("kernel", KERNELS)
+@pytest.mark.parametrize("h", [0.7, 2.0, 3.0, 5.0])
+def test_normalised(kernel, h):
+    value, _ = quad(lambda r: 2 * np.pi * r * kernels.weight(kernel, r, h), 0, h, epsrel=1e-13)
+    assert value == pytest.approx(1.0, abs=1e-12)
+
+
+@pytest.mark.parametrize("kernel", KERNELS)
+def test_zero_beyond_range(kernel):
+    r = np.array([3.0, 3.0000001, 4.0, 100.0])
+    for n in range(4):
+        assert np.all(kernels.weight(kernel, r, 3.0, n) == 0.0)
+
+
+@pytest.mark.parametrize("kernel", KERNELS)
+@pytest.mark.parametrize("order", [1, 2, 3])
+def test_derivatives_match_finite_differences(kernel, order):
+    h, eps = 3.0, 1e-5
+    r = np.concatenate([np.linspace(1e-3, 0.1, 5), np.linspace(0.3, 2.7, 9),
+                        np.linspace(2.9, h - 2e-5, 5)])  # near 0, inside, near h
+    lower = kernels.weight(kernel, r - eps, h, order - 1)
+    upper = kernels.weight(kernel, r + eps, h, order - 1)
+    fd = (upper - lower) / (2 * eps)
+    analytic = kernels.weight(kernel, r, h, order)
+    scale = np.max(np.abs(analytic))
+    np.testing.assert_allclose(analytic, fd, rtol=0, atol=1e-7 * scale)
+
+
+def test_continuity_at_range():
+    """Lucy has two continuous derivatives at r = h, the smoother function three."""
+    h = 2.5
+    for n in range(3):
+        assert kernels.weight("lucy", h * (1 - 1e-12), h, n) == pytest.approx(0, abs=1e-9)
+    assert abs(kernels.weight("lucy", h * (1 - 1e-12), h, 3)) > 1e-3  # w‴ jumps
+    for n in range(4):
+        assert kernels.weight("smooth", h * (1 - 1e-12), h, n) == pytest.approx(0, abs=1e-9)
+
+
+def test_maximum_at_origin():
+    for kernel in KERNELS:
+        r = np.linspace(0, 3, 301)
+        w = kernels.weight(kernel, r, 3.0)
+        assert np.argmax(w) == 0 and np.all(np.diff(w) <= 0)
+        assert kernels.weight(kernel, 0.0, 3.0, 1) == 0.0  # smooth at the origin
+
+
+def test_vectorised_shape_and_scalar():
+    r = np.linspace(0, 4, 12).reshape(3, 4)
+    assert kernels.weight("lucy", r, 3.0).shape == (3, 4)
+    assert kernels.weight("lucy", 1.0, 3.0).shape == ()
+
+
+def test_callable_from_numba():
+    @njit
+    def total(h):
+        s = 0.0
+        for k in range(10):
+            s += kernels.derivatives(kernels.SMOOTH, 0.1 * k, h)[0]
+        return s
+
+    expected = kernels.weight("smooth", 0.1 * np.arange(10), 2.0).sum()
+    assert total(2.0) == pytest.approx(expected, rel=1e-14)
+
+
+def test_unknown_kernel_is_refused():
+    with pytest.raises(ValueError, match="kernel must be one of"):
+        kernels.weight("gaussian", 1.0, 3.0)
+
+
+@pytest.mark.parametrize("kernel", KERNELS)
+@pytest.mark.parametrize("h", [2.0, 3.0, 4.5])
+def test_integrated_einstein_constant(kernel, h):
+    assert kernels.integrated_einstein_constant(kernel, h) == pytest.approx(
+        einstein_constant_quadrature(kernel, h), rel=1e-12)
+
+
+def test_lucy_integral_is_90_over_7_pi_h4():
+    assert kernels.integrated_einstein_constant("lucy", 3.0) == pytest.approx(
+        90 / (7 * np.pi * 81), rel=1e-15)

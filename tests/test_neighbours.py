@@ -1,0 +1,46 @@
+"""Cell-list neighbour search against brute force."""
+
+import numpy as np
+import pytest
+
+from spamcore import neighbours
+
+
+def _as_set(ii, jj):
+    return set(zip(ii.tolist(), jj.tolist(), strict=True))
+
+
+@pytest.mark.parametrize("box,cutoff", [((10.0, 7.0), 1.5), ((6.0, 6.0), 2.99),
+                                        ((6.0, 13.0), 3.0), ((20.0, 4.0), 1.1)])
+def test_against_brute_force(box, cutoff):
+    rng = np.random.default_rng(1)
+    n = 300
+    pos = rng.uniform(0, 1, (n, 2)) * box
+    # particles pressed against the box edges, where images matter
+    pos[:20, 0] = rng.choice([0.0, 1e-12, box[0] - 1e-12], 20)
+    pos[20:40, 1] = rng.choice([0.0, box[1] * (1 - 1e-15)], 20)
+    fast = _as_set(*neighbours.pair_list(pos, box, cutoff))
+    slow = _as_set(*neighbours.brute_force_pair_list(pos, box, cutoff))
+    assert fast == slow
+    assert all(i < j for i, j in fast)
+
+
+def test_positions_outside_the_box_are_wrapped():
+    rng = np.random.default_rng(2)
+    box = np.array([8.0, 9.0])
+    pos = rng.uniform(0, 1, (200, 2)) * box
+    shifted = pos + box * rng.integers(-3, 4, (200, 2))
+    assert _as_set(*neighbours.pair_list(shifted, box, 2.0)) == _as_set(
+        *neighbours.pair_list(pos, box, 2.0))
+
+
+def test_box_shorter_than_2h_is_refused():
+    pos = np.zeros((2, 2))
+    with pytest.raises(ValueError, match="shorter than 2h"):
+        neighbours.pair_list(pos, (5.9, 10.0), 3.0)
+
+
+def test_minimum_image():
+    assert neighbours.minimum_image(4.9, 10.0) == pytest.approx(4.9)
+    assert neighbours.minimum_image(5.1, 10.0) == pytest.approx(-4.9)
+    assert neighbours.minimum_image(-9.5, 10.0) == pytest.approx(0.5)

@@ -1,0 +1,63 @@
+"""Validation plumbing: orders, intervals, and failing claims reported as failing."""
+
+import json
+
+import numpy as np
+
+from spamcore import lattice_sums, paper_claims, validation
+
+
+def test_order_mask_and_intervals():
+    x = np.arange(6.0)
+    values = {"a": np.array([3, 3, 3, 0, 3, 3]), "b": np.array([1, 1, 1, 1, 1, 4])}
+    mask = validation.order_mask(values, ("a", "b"))
+    assert mask.tolist() == [True, True, True, False, True, False]
+    assert validation.intervals(x, mask) == [[0.0, 2.0], [4.0, 4.0]]
+    assert validation.intervals(x, ~mask) == [[3.0, 3.0], [5.0, 5.0]]
+
+
+def _dataset():
+    return lattice_sums.sweep(["lucy", "smooth"], ["square", "triangular", "hexagonal"],
+                              np.linspace(2, 5, 31))
+
+
+def test_every_claim_has_the_report_fields():
+    ds = _dataset()
+    for figure, check in paper_claims.FIGURES.items():
+        report = validation.report(figure, check(ds), {"spamcore_version": "x"})
+        json.dumps(report)  # serialisable
+        assert report["claims"]
+        for c in report["claims"]:
+            assert {"claim", "expected", "measured", "tolerance", "passed", "status"} <= set(c)
+            assert c["status"] in ("pass", "fail")
+
+
+def test_a_wrong_order_is_reported_as_failing():
+    ds = _dataset()
+    swapped = ds.copy(deep=True)
+    swapped["density"] = ds.density.copy(data=ds.density.values[:, ::-1, :])
+    by_id = {c.id: c for c in paper_claims.fig1_density(swapped)}
+    assert by_id["order_at_h2"].passed is False
+    assert by_id["order_at_h2"].status == "fail"
+
+
+def test_broken_symmetry_fails():
+    ds = _dataset()
+    ds["C44"] = ds.C44 + 1e-6
+    by_id = {c.id: c for c in paper_claims.fig3_bulk_modulus(ds)}
+    assert by_id["C44_vanishes"].passed is False
+
+
+def test_missing_h_is_not_evaluated_rather_than_passed():
+    ds = lattice_sums.sweep(["lucy"], ["square", "triangular", "hexagonal"], [3.5, 4.0])
+    by_id = {c.id: c for c in paper_claims.fig1_density(ds)}
+    assert by_id["order_at_h2"].passed is None
+    assert by_id["order_at_h2"].status == "not evaluated"
+
+
+def test_markdown_table_counts():
+    ds = _dataset()
+    reports = [validation.report(f, check(ds), {}) for f, check in paper_claims.FIGURES.items()]
+    text, counts = validation.markdown_table(reports)
+    assert sum(counts.values()) == sum(len(r["claims"]) for r in reports)
+    assert text.count("\n| fig") == sum(counts.values())
