@@ -7,6 +7,7 @@ configfile: "config/config.yaml"
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/lattice_sums.smk"
+include: "workflow/rules/md.smk"
 include: "workflow/rules/validation.smk"
 
 

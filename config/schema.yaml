@@ -37,3 +37,84 @@ properties:
         type: number
         exclusiveMinimum: 0
         default: 1.0
+  scenes:
+    description: named MD scenes (perturbed-lattice runs); names are letters, digits, _ and -
+    type: object
+    minProperties: 1
+    additionalProperties: false
+    patternProperties:
+      "^[A-Za-z0-9_-]+$":
+        type: object
+        additionalProperties: false
+        required: [lattice, cells, kernel, h, mass, coefficients, integrator, dt, steps, stride,
+                   seed, displacement_rms, skin]
+        properties:
+          lattice: {type: string, enum: [square, triangular, hexagonal]}
+          cells:
+            description: rectangular cells nx, ny (the box must exceed 2h both ways)
+            type: array
+            items: {type: integer, minimum: 1}
+            minItems: 2
+            maxItems: 2
+          kernel: {type: string, enum: [lucy, smooth]}
+          h: {type: number, exclusiveMinimum: 0, description: range of the weight function}
+          mass: {type: number, exclusiveMinimum: 0}
+          coefficients:
+            description: coefficients of the potential terms
+            type: object
+            additionalProperties: false
+            required: [rho, grad]
+            properties:
+              rho: {type: number, minimum: 0, description: a_rho of 1/2 (rho - rho0)^2}
+              grad: {type: number, minimum: 0, description: a_grad of 1/2 |grad rho|^2}
+          rho0:
+            description: target density; null for the perfect lattice's site density
+            type: [number, "null"]
+            exclusiveMinimum: 0
+          integrator: {type: string, enum: [rk4, verlet]}
+          dt: {type: number, exclusiveMinimum: 0, description: time step}
+          steps: {type: integer, minimum: 1, description: number of time steps}
+          stride: {type: integer, minimum: 1, description: steps between saved frames}
+          seed: {type: integer, minimum: 0, description: seed of the initial displacements}
+          displacement_rms: {type: number, minimum: 0, description: rms initial displacement}
+          skin: {type: number, minimum: 0, description: Verlet skin of the pair list}
+  melting:
+    description: the melting criterion and the replica runs of the melting-time table
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      threshold:
+        description: melted when rms_bond_change >= threshold x nearest-neighbour distance
+        type: number
+        exclusiveMinimum: 0
+        default: 1.0
+      report_thresholds:
+        description: further thresholds at which melting times are reported
+        type: array
+        items: {type: number, exclusiveMinimum: 0}
+        default: [0.1, 0.5, 1.0]
+      replicas:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          scenes:
+            type: array
+            items: {type: string}
+            default: [fig4, fig5, fig5_long]
+          seeds:
+            type: array
+            items: {type: integer, minimum: 0}
+            minItems: 1
+            uniqueItems: true
+            default: [1, 2, 3, 4, 5]
+          cells:
+            type: array
+            minItems: 1
+            items:
+              type: array
+              items: {type: integer, minimum: 1}
+              minItems: 2
+              maxItems: 2
+            default: [[4, 3], [8, 6]]

@@ -70,6 +70,7 @@ def site_sums(lattice, kernel, h, mass=1.0):
     """
     nx, ny = lattices.cells_for_range(lattice, h)
     pos, box = lattices.positions(lattice, nx, ny)
+    neighbours.check_box(box, h)
     ii, jj = neighbours.pair_list(pos, box, h)
     rho, kappa, sxx, syy, sxy = _site_sums(
         pos, box, ii, jj, float(mass), kernels.kernel_id(kernel), float(h)

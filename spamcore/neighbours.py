@@ -1,8 +1,9 @@
 """O(N) neighbour search in a rectangular periodic box: cell lists in numba.
 
-`pair_list` returns every pair i < j closer than the cutoff under the minimum-image
-convention, which is unique when each box length is at least twice the cutoff
-(`check_box`).
+`pair_list` returns every pair i < j whose minimum-image distance is below the cutoff,
+each pair once.  The physics needs the minimum image to be the only image within the range h
+of the weight function, i.e. box lengths of at least 2h (`check_box`); a Verlet skin may
+take the list's cutoff beyond h.
 """
 
 import numpy as np
@@ -98,13 +99,12 @@ def _pair_list(pos, box, cutoff):
 
 
 def pair_list(positions, box, cutoff):
-    """Index arrays (i, j), i < j, of all minimum-image pairs with r_ij < cutoff.
+    """Index arrays (i, j), i < j, of all pairs with minimum-image distance r_ij < cutoff.
 
     Cost O(N): particles are binned into cells no shorter than the cutoff and only
     neighbouring cells are searched.
     """
     box = np.asarray(box, dtype=np.float64)
-    check_box(box, cutoff)
     return _pair_list(np.ascontiguousarray(positions, dtype=np.float64), box, float(cutoff))
 
 

@@ -6,6 +6,7 @@ the smoother function the right panel (our companion).
 """
 
 import matplotlib
+import numpy as np
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -79,6 +80,40 @@ def fig3_bulk_modulus(ds):
         _lattice_curves(ax, ds.bulk_modulus.sel(kernel=kernel))
         ax.set_ylabel(r"bulk modulus $B = C_{11} + C_{12}$  [$m^2 (V/N)^{-3}$]")
     axes[0, 0].legend(frameon=False)
+    return fig
+
+
+def trajectories(ds, threshold):
+    """Particle paths of an MD scene (as the paper's Figs 4–5), the melting measure and the
+    energy error against time."""
+    with plt.rc_context(STYLE):
+        fig = plt.figure(figsize=(7.0, 3.6), layout="constrained")
+    grid = fig.add_gridspec(2, 2, width_ratios=[1.1, 1.0])
+    paths = fig.add_subplot(grid[:, 0])
+    pos = ds.position.values
+    for k in range(pos.shape[1]):
+        paths.plot(pos[:, k, 0], pos[:, k, 1], linewidth=0.5)
+    paths.plot(*ds.lattice_site.values.T, "k.", markersize=2)
+    paths.add_patch(plt.Rectangle((0, 0), ds.attrs["box_x"], ds.attrs["box_y"], fill=False,
+                                  linestyle=":", color="0.5"))
+    paths.set_aspect("equal")
+    paths.set_xlabel("x  [(V/N)$^{1/2}$]")
+    paths.set_ylabel("y  [(V/N)$^{1/2}$]")
+    a = ds.attrs
+    paths.set_title(f"{a['scene']}: {a['lattice']}, {a['kernel']} h = {a['h']:g}, "
+                    rf"$a_\nabla$ = {a['a_grad']:g}, {a['steps_done']} {a['integrator']} steps",
+                    fontsize=8)
+    b = a["nearest_neighbour_distance"]
+    melt = fig.add_subplot(grid[0, 1])
+    melt.plot(ds.time, ds.rms_bond_change / b, color="tab:red")
+    melt.axhline(threshold, color="k", linestyle="--", linewidth=0.8,
+                 label=f"melting criterion {threshold:g}")
+    melt.set_ylabel(r"rms bond change $\delta b / b$")
+    melt.legend(frameon=False, loc="best")
+    energy = fig.add_subplot(grid[1, 1], sharex=melt)
+    energy.semilogy(ds.time[1:], np.abs(ds.energy_error[1:]), color="tab:blue")
+    energy.set_ylabel(r"$|E - E_0| / |E_0|$")
+    energy.set_xlabel("time  [reduced units]")
     return fig
 
 

@@ -9,12 +9,28 @@ import pytest
 import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
+TINY_SCENE = {
+    "lattice": "hexagonal", "cells": [4, 3], "kernel": "lucy", "h": 3.0, "mass": 1.0,
+    "coefficients": {"rho": 1.0, "grad": 0.0}, "rho0": None, "integrator": "rk4",
+    "dt": 0.05, "steps": 400, "stride": 100, "seed": 1, "displacement_rms": 0.02, "skin": 0.3,
+}
 TINY_CONFIG = {
     "lattice_sums": {
         "kernels": ["lucy", "smooth"],
         "lattices": ["square", "triangular", "hexagonal"],
         "h": {"min": 2.0, "max": 5.0, "count": 31},
         "mass": 1.0,
+    },
+    "scenes": {
+        "fig4": TINY_SCENE,
+        "fig5": {**TINY_SCENE, "coefficients": {"rho": 1.0, "grad": 1.0}},
+        "fig5_long": {**TINY_SCENE, "coefficients": {"rho": 1.0, "grad": 1.0}, "steps": 800},
+    },
+    "melting": {
+        "threshold": 1.0,
+        "report_thresholds": [0.1, 0.5, 1.0],
+        "replicas": {"scenes": ["fig4", "fig5", "fig5_long"], "seeds": [1, 2],
+                     "cells": [[4, 3]]},
     },
 }
 

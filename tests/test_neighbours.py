@@ -35,9 +35,18 @@ def test_positions_outside_the_box_are_wrapped():
 
 
 def test_box_shorter_than_2h_is_refused():
-    pos = np.zeros((2, 2))
-    with pytest.raises(ValueError, match="shorter than 2h"):
-        neighbours.pair_list(pos, (5.9, 10.0), 3.0)
+    with pytest.raises(ValueError, match="Lx = 5.9 is shorter than 2h = 6"):
+        neighbours.check_box((5.9, 10.0), 3.0)
+    neighbours.check_box((6.0, 6.0), 3.0)
+
+
+def test_cutoff_beyond_half_the_box_lists_each_pair_once():
+    """A skin may take the cutoff past L/2: still one entry per pair, the minimum image."""
+    rng = np.random.default_rng(3)
+    box = np.array([6.1, 7.9])
+    pos = rng.uniform(0, 1, (60, 2)) * box
+    fast = _as_set(*neighbours.pair_list(pos, box, 3.4))
+    assert fast == _as_set(*neighbours.brute_force_pair_list(pos, box, 3.4))
 
 
 def test_minimum_image():

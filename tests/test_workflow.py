@@ -8,10 +8,11 @@ import pytest
 import xarray as xr
 from conftest import TINY_CONFIG, snakemake, write_config
 
-from spamcore import paper_claims
+from spamcore import md_claims, paper_claims
 
 pytestmark = pytest.mark.workflow
 FIGURES = list(paper_claims.FIGURES)
+MD_FIGURES = list(md_claims.FIGURES)
 
 
 def test_dataset(tiny_run):
@@ -73,11 +74,27 @@ def test_editing_the_h_grid_reruns_only_what_depends_on_it(workdir):
                     "validation_summary"]
 
 
+def test_editing_one_scene_reruns_that_scene_only(workdir):
+    snakemake(workdir)
+    config = copy.deepcopy(TINY_CONFIG)
+    config["scenes"]["fig5_long"]["steps"] = 1200
+    write_config(workdir, config)
+    out = snakemake(workdir, "--dry-run").stdout
+    assert _jobs(out) == ["energy_conservation", "md_replica", "md_scene", "melting_table",
+                          "plot_trajectories", "validate_md", "validation_summary"]
+    outputs = re.findall(r"^\s+output: (.*)$", out, re.M)
+    md_outputs = [o for o in outputs if o.startswith("results/data/md/")]
+    assert sorted(md_outputs) == ["results/data/md/fig5_long.nc",
+                                  "results/data/md/replicas/fig5_long/4x3_seed1.nc",
+                                  "results/data/md/replicas/fig5_long/4x3_seed2.nc"]
+
+
 def test_restyling_a_figure_recomputes_no_data(workdir):
     snakemake(workdir)
     plotting = workdir / "spamcore" / "plotting.py"
     plotting.write_text(plotting.read_text() + "\n# restyled\n")
-    assert _jobs(snakemake(workdir, "--dry-run").stdout) == ["plot_lattice_sums"]
+    assert _jobs(snakemake(workdir, "--dry-run").stdout) == ["plot_lattice_sums",
+                                                          "plot_trajectories"]
 
 
 BAD_CONFIGS = {
@@ -90,6 +107,21 @@ BAD_CONFIGS = {
     "no lattices": (("lattice_sums", "lattices"), [], "lattice_sums.lattices"),
     "reversed grid": (("lattice_sums", "h", "min"), 6.0, "lattice_sums.h"),
     "misspelled key": (("lattice_sums", "hh"), 3, "lattice_sums"),
+    "box shorter than 2h": (("scenes", "fig4", "cells"), [3, 3], "scenes.fig4.cells"),
+    "dt <= 0": (("scenes", "fig4", "dt"), 0.0, "scenes.fig4.dt"),
+    "negative steps": (("scenes", "fig5", "steps"), -10, "scenes.fig5.steps"),
+    "stride larger than the run": (("scenes", "fig4", "stride"), 500, "scenes.fig4.stride"),
+    "unknown integrator": (("scenes", "fig4", "integrator"), "euler",
+                           "scenes.fig4.integrator"),
+    "unknown potential term": (("scenes", "fig4", "coefficients", "curvature"), 1.0,
+                               "scenes.fig4.coefficients"),
+    "seed not an integer": (("scenes", "fig4", "seed"), 1.5, "scenes.fig4.seed"),
+    "scene name with a path separator": (("scenes", "../evil"), TINY_CONFIG["scenes"]["fig4"],
+                                         "scenes"),
+    "replica of an unknown scene": (("melting", "replicas", "scenes"), ["fig9"],
+                                    "melting.replicas.scenes"),
+    "replica box shorter than 2h": (("melting", "replicas", "cells"), [[2, 2]],
+                                    "melting.replicas.cells"),
 }
 
 
@@ -108,6 +140,41 @@ def test_bad_config_is_refused_naming_the_key(workdir, case):
     assert lines, result.stderr
     assert f"'{named}'" in lines[0]
     assert not (workdir / "results").exists()
+
+
+def test_md_datasets(tiny_run):
+    for scene, steps in (("fig4", 400), ("fig5", 400), ("fig5_long", 800)):
+        with xr.open_dataset(tiny_run / f"results/data/md/{scene}.nc") as ds:
+            assert ds.position.dims == ("time", "particle", "dim")
+            assert ds.sizes["time"] == steps // 100 + 1 and ds.sizes["particle"] == 48
+            assert ds.lattice_site.dims == ("particle", "dim")
+            for name in ("kinetic_energy", "potential_energy", "potential_rho",
+                         "potential_grad", "energy_error", "rms_displacement",
+                         "rms_bond_change", "momentum"):
+                assert ds[name].attrs["units"] and ds[name].attrs["long_name"], name
+                assert ds[name].dims[0] == "time"
+            assert ds.attrs["box_x"] > 6 and ds.attrs["box_y"] > 6
+            assert ds.attrs["steps"] == steps and ds.attrs["integrator"] == "rk4"
+            assert ds.attrs["spamcore_version"] and "git_commit" in ds.attrs
+            assert json.loads(ds.attrs["config"])["seed"] == 1
+            assert abs(float(ds.energy_error[0])) == 0.0
+    for ext in ("png", "pdf"):
+        assert (tiny_run / f"results/figures/fig4_trajectories.{ext}").stat().st_size > 10_000
+
+
+def test_md_reports_and_melting_table(tiny_run):
+    for figure in MD_FIGURES:
+        report = json.loads((tiny_run / f"results/reports/{figure}.json").read_text())
+        assert report["claims"] and all(c["status"] in ("pass", "fail")
+                                        for c in report["claims"])
+    energy = json.loads((tiny_run / "results/reports/energy_conservation.json").read_text())
+    assert {c["id"] for c in energy["claims"]} == {"energy_fig4", "energy_fig5",
+                                                    "energy_fig5_long"}
+    with xr.open_dataset(tiny_run / "results/data/melting_times.nc") as table:
+        assert dict(table.melting_time.sizes) == {"scene": 3, "cells": 1, "seed": 2,
+                                                  "threshold": 3}
+    assert "| fig4 | 4x3 | 48 |" in (tiny_run / "results/reports/melting_times.md").read_text()
+    assert "| fig4_trajectories |" in (tiny_run / "results/reports/validation.md").read_text()
 
 
 def test_browsable_report(tiny_run):

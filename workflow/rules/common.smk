@@ -1,10 +1,13 @@
 # Helpers shared by all rule files (configuration checks, paths, the list of outputs).
 
+import re
 import sys
 
 import jsonschema
 import yaml
 from snakemake.utils import validate
+
+from spamcore import lattices
 
 SCHEMA = workflow.source_path("../../config/schema.yaml")
 LATTICE_FIGURES = ["fig1_density", "fig2_einstein", "fig3_bulk_modulus"]
@@ -15,7 +18,11 @@ def config_error(error):
     key = ".".join(str(p) for p in error.absolute_path) or "(top level)"
     message = error.message
     if error.validator == "additionalProperties":
-        message += f"; allowed keys: {', '.join(error.schema['properties'])}"
+        allowed = list(error.schema.get("properties", {}))
+        allowed += [
+            f"names matching {p}" for p in error.schema.get("patternProperties", {})
+        ]
+        message += f"; allowed: {', '.join(allowed)}"
     return f"config error at '{key}': {message}"
 
 
@@ -41,9 +48,79 @@ def check_config(config):
             "config error at 'lattice_sums.h': max must be greater than min, "
             f"got min={grid['min']}, max={grid['max']}"
         )
+    for name, scene in config.get("scenes", {}).items():
+        check_scene(f"scenes.{name}", scene)
+    replicas = config["melting"]["replicas"]
+    for name in replicas["scenes"]:
+        if name not in config.get("scenes", {}):
+            refuse(
+                f"config error at 'melting.replicas.scenes': {name!r} is not a scene; "
+                f"scenes are {list(config.get('scenes', {}))}"
+            )
+        for cells in replicas["cells"]:
+            check_box(
+                "melting.replicas.cells", {**config["scenes"][name], "cells": cells}
+            )
+
+
+def check_scene(key, scene):
+    """Relations between a scene's keys: the stride divides the run, the box exceeds 2h."""
+    if scene["steps"] % scene["stride"]:
+        refuse(
+            f"config error at '{key}.stride': must divide steps ({scene['steps']}), "
+            f"got {scene['stride']}"
+        )
+    check_box(f"{key}.cells", scene)
+
+
+def check_box(key, scene):
+    """The periodic box of `cells` must be at least 2h long in both directions."""
+    lx, ly = lattices.lattice(scene["lattice"]).cell
+    nx, ny = scene["cells"]
+    if min(nx * lx, ny * ly) < 2 * scene["h"]:
+        need = lattices.cells_for_range(scene["lattice"], scene["h"])
+        refuse(
+            f"config error at '{key}': {nx} x {ny} {scene['lattice']} cells make a "
+            f"{nx * lx:.3g} x {ny * ly:.3g} box, shorter than 2h = {2 * scene['h']:g}; "
+            f"use at least {need[0]} x {need[1]} cells"
+        )
 
 
 check_config(config)
+SCENES = config.get("scenes", {})
+REPLICAS = config["melting"]["replicas"]
+MD_FIGURES = ["fig4_trajectories", "fig5_trajectories", "fig5_long_trajectories"]
+
+
+def alternatives(names):
+    """Regex matching exactly one of names (for wildcard_constraints)."""
+    return "|".join(re.escape(n) for n in names) or "(?!)"
+
+
+def melting_thresholds():
+    """Every threshold at which melting times are reported, the criterion included."""
+    melting = config["melting"]
+    return sorted({*melting["report_thresholds"], melting["threshold"]})
+
+
+def replica_scene(wildcards):
+    """A scene's parameters with the replica's cells and seed."""
+    nx, ny = (int(v) for v in wildcards.cells.split("x"))
+    return {**SCENES[wildcards.scene], "cells": [nx, ny], "seed": int(wildcards.seed)}
+
+
+def replica_paths():
+    """Replica datasets of the melting-time table."""
+    return expand(
+        "results/data/md/replicas/{scene}/{cells}_seed{seed}.nc",
+        scene=REPLICAS["scenes"],
+        cells=[f"{nx}x{ny}" for nx, ny in REPLICAS["cells"]],
+        seed=REPLICAS["seeds"],
+    )
+
+
+def scene_paths(names):
+    return [f"results/data/md/{n}.nc" for n in names if n in SCENES]
 
 
 def core(*modules):
@@ -65,6 +142,19 @@ def all_outputs():
         expand(
             "results/figures/{figure}.{ext}", figure=LATTICE_FIGURES, ext=["png", "pdf"]
         )
-        + expand("results/reports/{figure}.json", figure=LATTICE_FIGURES)
+        + expand(
+            "results/figures/{scene}_trajectories.{ext}",
+            scene=SCENES,
+            ext=["png", "pdf"],
+        )
+        + report_paths()
         + ["results/reports/validation.md"]
+        + (["results/reports/melting_times.md"] if REPLICAS["scenes"] else [])
     )
+
+
+def report_paths():
+    """Every validation report (JSON) gathered into validation.md."""
+    md = MD_FIGURES if REPLICAS["scenes"] else []
+    energy = ["energy_conservation"] if SCENES else []
+    return expand("results/reports/{figure}.json", figure=LATTICE_FIGURES + md + energy)

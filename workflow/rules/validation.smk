@@ -3,7 +3,7 @@
 
 rule validation_summary:
     input:
-        expand("results/reports/{figure}.json", figure=LATTICE_FIGURES),
+        report_paths(),
     output:
         md="results/reports/validation.md",
         html=report(

@@ -1,0 +1,152 @@
+"""Molecular dynamics of smooth particles under the density potentials.
+
+`simulate` integrates a `ParticleSystem` under a `DensityPotential`, saving a frame every
+`stride` steps, and stops at the first step whose energy is non-finite or has run away
+(`BlowUp` carries the step and the cause).
+"""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from spamcore import integrators, kernels, neighbours, potentials
+
+E_FLOOR = 1e-12  # energy scale below which a run's |E0| does not set the blow-up limit
+STOPPED = -1  # status of a run its progress callback stopped
+STATUS = {**integrators.STATUS, STOPPED: "stopped early"}
+
+
+class BlowUp(RuntimeError):
+    """A run stopped because its energy became non-finite or ran away."""
+
+    def __init__(self, step, cause, trajectory=None):
+        super().__init__(f"blow-up at step {step}: {cause}")
+        self.step, self.cause, self.trajectory = step, cause, trajectory
+
+
+@dataclass(frozen=True)
+class DensityPotential:
+    """Φ = Σ_i [a_ρ ½(ρ_i − ρ0)² + a_∇ ½|∇ρ_i|²] with weight function `kernel` of range h."""
+
+    kernel: str
+    h: float
+    a_rho: float = 1.0
+    a_grad: float = 0.0
+    rho0: float = 1.0
+
+    @property
+    def coefficients(self):
+        return np.array([self.a_rho, self.a_grad], dtype=np.float64)
+
+    def energy_and_forces(self, positions, box, masses):
+        """({term: energy}, forces (N, 2)) at the given positions (pair list built afresh)."""
+        pos = np.ascontiguousarray(positions, dtype=np.float64)
+        box = np.asarray(box, dtype=np.float64)
+        neighbours.check_box(box, self.h)
+        ii, jj = neighbours.pair_list(pos, box, self.h)
+        force = np.empty_like(pos)
+        energies = potentials.forces(pos, box, np.asarray(masses, dtype=np.float64), ii, jj,
+                                     kernels.kernel_id(self.kernel), float(self.h),
+                                     self.coefficients, float(self.rho0), force)
+        return dict(zip(potentials.TERMS, energies, strict=True)), force
+
+
+def site_density(positions, box, masses, kernel, h):
+    """ρ_i = Σ_j m_j w(r_ij) at every particle (self term included)."""
+    pos = np.ascontiguousarray(positions, dtype=np.float64)
+    box = np.asarray(box, dtype=np.float64)
+    neighbours.check_box(box, h)
+    ii, jj = neighbours.pair_list(pos, box, h)
+    return potentials.density(pos, box, np.asarray(masses, dtype=np.float64), ii, jj,
+                              kernels.kernel_id(kernel), float(h))
+
+
+def stress_free_rho0(system, kernel, h):
+    """Mean site density of the perfect lattice: the ρ0 that makes it a stress-free start."""
+    return float(np.mean(site_density(system.lattice_sites, system.box, system.masses,
+                                      kernel, h)))
+
+
+@dataclass
+class Trajectory:
+    """Saved frames of a run: time, positions, velocities and energies per frame."""
+
+    times: np.ndarray  # (F,)
+    positions: np.ndarray  # (F, N, 2), unwrapped
+    velocities: np.ndarray  # (F, N, 2)
+    kinetic_energy: np.ndarray  # (F,)
+    potential_energy: np.ndarray  # (F, len(potentials.TERMS))
+    status: str = "ok"
+    failed_step: int | None = None
+    rebuilds: int = 0
+    info: dict = field(default_factory=dict)
+
+    @property
+    def total_energy(self):
+        return self.kinetic_energy + self.potential_energy.sum(axis=1)
+
+
+def simulate(system, potential, integrator, dt, steps, stride, skin=None, blowup=1.0,
+             progress=None, raise_on_blowup=True):
+    """Integrate `steps` steps of size dt, saving every `stride`-th step (and step 0).
+
+    skin: Verlet skin of the pair list (default 0.1 h).  blowup: the run stops when
+    |E − E0| > blowup × max(|E0|, E_FLOOR) or E is not finite; then `BlowUp` is raised (or,
+    with raise_on_blowup=False, the frames so far are returned with the status).
+    progress(steps_done, frames) is called after each frame (frames: list of (step,
+    positions, velocities, kinetic, potential energies)); when it returns True the run stops
+    there with status "stopped early".
+    """
+    if dt <= 0 or steps < 0 or stride < 1 or (steps and steps % stride):
+        raise ValueError(f"need dt > 0, steps ≥ 0 and a stride ≥ 1 dividing steps; got "
+                         f"dt={dt}, steps={steps}, stride={stride}")
+    h = float(potential.h)
+    box = np.asarray(system.box, dtype=np.float64)
+    neighbours.check_box(box, h)
+    skin = 0.1 * h if skin is None else float(skin)
+    kid = kernels.kernel_id(potential.kernel)
+    integ = integrators.integrator_id(integrator)
+    pos = np.array(system.positions, dtype=np.float64)
+    vel = np.array(system.velocities, dtype=np.float64)
+    masses = np.asarray(system.masses, dtype=np.float64)
+    coeffs, rho0 = potential.coefficients, float(potential.rho0)
+
+    ii, jj = neighbours.pair_list(pos, box, h + skin)
+    ref = pos.copy()
+    force = np.empty_like(pos)
+    energies = potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force)
+    kinetic = 0.5 * float(np.sum(masses[:, None] * vel**2))
+    e_start = kinetic + sum(energies)
+
+    frames = [(0, pos.copy(), vel.copy(), kinetic, energies)]
+    rebuilds, status, failed = 1, integrators.OK, None
+    for done in range(stride, steps + 1, stride):
+        status, n, ii, jj, energies, kinetic, nb = integrators.advance(
+            pos, vel, force, masses, box, kid, h, coeffs, rho0, integ, float(dt), stride,
+            ii, jj, ref, skin, e_start, float(blowup), E_FLOOR)
+        rebuilds += nb
+        if status != integrators.OK:
+            failed = done - stride + n
+            break
+        frames.append((done, pos.copy(), vel.copy(), kinetic, energies))
+        if progress is not None and progress(done, frames):
+            status = STOPPED
+            break
+    traj = _trajectory(frames, dt, STATUS[status], failed, rebuilds)
+    if failed is not None and raise_on_blowup:
+        raise BlowUp(failed, traj.status, traj)
+    return traj
+
+
+def _trajectory(frames, dt, status, failed, rebuilds):
+    steps, pos, vel, kin, pot = zip(*frames, strict=True)
+    return Trajectory(
+        times=np.array(steps, dtype=np.float64) * dt,
+        positions=np.array(pos),
+        velocities=np.array(vel),
+        kinetic_energy=np.array(kin),
+        potential_energy=np.array(pot),
+        status=status,
+        failed_step=failed,
+        rebuilds=rebuilds,
+    )

@@ -1,0 +1,129 @@
+"""Integrators and runs: convergence orders, conservation, rest, blow-up, determinism."""
+
+import numpy as np
+import pytest
+
+from spamcore import analysis, dynamics, integrators, system
+
+
+def _scene(rms=0.05, a_grad=1.0, kernel="smooth", seed=2):
+    s = system.perturbed_lattice("hexagonal", (4, 3), rms, seed)
+    rho0 = dynamics.stress_free_rho0(s, kernel, 3.0)
+    return s, dynamics.DensityPotential(kernel, 3.0, 1.0, a_grad, rho0)
+
+
+def test_initial_displacements():
+    d = system.random_displacements(200, 0.02, 7)
+    assert np.abs(d.sum(axis=0)).max() < 1e-15
+    assert np.sqrt(np.mean(np.sum(d**2, axis=1))) == pytest.approx(0.02, rel=1e-14)
+    np.testing.assert_array_equal(d, system.random_displacements(200, 0.02, 7))
+    assert not np.allclose(d, system.random_displacements(200, 0.02, 8))
+
+
+def _errors(integrator, dt, reference, duration=20.0):
+    """(largest |ΔE|, final position error against `reference`) of a short run."""
+    s, pot = _scene()
+    steps = int(round(duration / dt))
+    traj = dynamics.simulate(s, pot, integrator, dt, steps, steps // 10)
+    return (np.abs(traj.total_energy - traj.total_energy[0]).max(),
+            np.abs(traj.positions[-1] - reference).max())
+
+
+@pytest.mark.parametrize("integrator,order", [("rk4", 4), ("verlet", 2)])
+def test_convergence_order(integrator, order):
+    """Position error ∝ dt^order; energy error ∝ dt^order for Verlet, and at least dt⁴ for RK4
+    (near-harmonic motion: RK4's energy error is dissipative, ∝ dt⁵).  The smooth kernel:
+    Lucy's w‴ jumps at r = h, which costs RK4 its order whenever a pair crosses h."""
+    reference = dynamics.simulate(*_scene(), "rk4", 0.0125, 1600, 1600).positions[-1]
+    dts = np.array([0.4, 0.2, 0.1])
+    energy, position = np.array([_errors(integrator, dt, reference) for dt in dts]).T
+    energy_slope = np.polyfit(np.log(dts), np.log(energy), 1)[0]
+    position_slope = np.polyfit(np.log(dts), np.log(position), 1)[0]
+    assert position_slope == pytest.approx(order, abs=0.4)
+    if integrator == "rk4":
+        assert 3.7 <= energy_slope <= 5.5
+    else:
+        assert energy_slope == pytest.approx(order, abs=0.3)
+
+
+@pytest.mark.parametrize("integrator", integrators.INTEGRATORS)
+def test_momentum_is_conserved(integrator):
+    s, pot = _scene(rms=0.1)
+    s.velocities[:] = np.random.default_rng(3).normal(0, 0.01, s.velocities.shape)
+    p0 = s.momentum
+    traj = dynamics.simulate(s, pot, integrator, 0.05, 400, 100)
+    p = np.einsum("p,fpd->fd", s.masses, traj.velocities)
+    assert np.abs(p - p0).max() < 1e-15
+
+
+@pytest.mark.parametrize("integrator", integrators.INTEGRATORS)
+def test_perfect_lattice_stays_at_rest(integrator):
+    s, pot = _scene(rms=0.0)
+    traj = dynamics.simulate(s, pot, integrator, 0.05, 1000, 1000)
+    assert np.abs(traj.positions[-1] - s.lattice_sites).max() < 1e-12
+    assert np.abs(traj.velocities[-1]).max() < 1e-13
+
+
+def test_blow_up_is_detected_and_stops_the_run():
+    s, pot = _scene(rms=0.05)
+    with pytest.raises(dynamics.BlowUp) as err:
+        dynamics.simulate(s, pot, "verlet", 8.0, 1000, 10)
+    assert 1 <= err.value.step < 1000
+    assert "energy" in err.value.cause or "non-finite" in err.value.cause
+    traj = dynamics.simulate(s, pot, "verlet", 8.0, 1000, 10, raise_on_blowup=False)
+    assert traj.failed_step == err.value.step and traj.status != "ok"
+    assert np.all(np.isfinite(traj.positions))
+
+
+def test_progress_callback_can_stop_a_run():
+    s, pot = _scene()
+    calls = []
+    traj = dynamics.simulate(s, pot, "rk4", 0.05, 1000, 100,
+                             progress=lambda done, frames: calls.append(done) or done >= 300)
+    assert calls == [100, 200, 300]
+    assert traj.status == "stopped early" and len(traj.times) == 4
+
+
+def test_runs_are_deterministic():
+    a = dynamics.simulate(*_scene(), "rk4", 0.05, 500, 100)
+    b = dynamics.simulate(*_scene(), "rk4", 0.05, 500, 100)
+    np.testing.assert_array_equal(a.positions, b.positions)
+    np.testing.assert_array_equal(a.total_energy, b.total_energy)
+
+
+def test_skin_does_not_change_the_trajectory():
+    """Only the summation order differs (short run: chaos has not amplified round-off)."""
+    s, pot = _scene(rms=0.1)
+    s.velocities[:] = np.random.default_rng(5).normal(0, 0.05, s.velocities.shape)
+    a = dynamics.simulate(s, pot, "rk4", 0.05, 200, 50, skin=0.02)
+    b = dynamics.simulate(s, pot, "rk4", 0.05, 200, 50, skin=0.6)
+    assert a.rebuilds > 5 * b.rebuilds
+    np.testing.assert_allclose(a.positions, b.positions, rtol=0, atol=1e-11)
+
+
+def test_bad_run_parameters_are_refused():
+    s, pot = _scene()
+    for kwargs in ({"dt": 0.0}, {"steps": -1}, {"stride": 0}, {"stride": 7}):
+        args = {"dt": 0.05, "steps": 100, "stride": 10, **kwargs}
+        with pytest.raises(ValueError):
+            dynamics.simulate(s, pot, "rk4", **args)
+    with pytest.raises(ValueError, match="integrator must be one of"):
+        dynamics.simulate(s, pot, "euler", 0.05, 10, 10)
+
+
+def test_diagnostics():
+    s, _ = _scene(rms=0.0)
+    sites, box = s.lattice_sites, s.box
+    bi, bj = analysis.bonds("hexagonal", sites, box)
+    assert len(bi) == 3 * len(sites) // 2
+    shifted = sites + np.array([0.3, -17.1])  # rigid translation, through the box edge
+    assert analysis.rms_displacement(shifted, sites, box) < 1e-12
+    assert analysis.rms_bond_change(shifted, sites, box, bi, bj) < 1e-12
+    one = sites.copy()
+    one[0] += [0.1, 0.0]
+    assert analysis.rms_bond_change(one, sites, box, bi, bj) == pytest.approx(
+        0.1 * np.sqrt(3 / len(bi)))
+    assert analysis.melting_time(np.arange(4.0), [0, 0.05, 0.2, 0.1], 1.0, 0.1) == 2.0
+    assert np.isnan(analysis.melting_time(np.arange(3.0), [0, 0.05, 0.02], 1.0, 0.1))
+    t = np.linspace(0, 10, 50)
+    assert analysis.energy_error_growth(t, 1e-6 * t**1.5) == pytest.approx(1.5, abs=1e-9)

@@ -1,0 +1,87 @@
+"""Density and gradient forces: finite differences, Newton's third law, brute force."""
+
+import numpy as np
+import pytest
+
+from spamcore import dynamics, kernels, lattices, system
+
+COEFFS = {"rho": (1.0, 0.0), "grad": (0.0, 1.0), "both": (0.7, 1.3)}
+
+
+def _system(lattice, h, rms=0.08, seed=4):
+    return system.perturbed_lattice(lattice, lattices.cells_for_range(lattice, h), rms, seed)
+
+
+def brute_force_energy(positions, box, masses, potential):
+    """Φ from an all-pairs NumPy sum (minimum image), independent of the numba code."""
+    d = positions[:, None, :] - positions[None, :, :]
+    d -= box * np.floor(d / box + 0.5)
+    r = np.hypot(d[..., 0], d[..., 1])
+    w = kernels.weight(potential.kernel, r, potential.h)
+    w1 = kernels.weight(potential.kernel, r, potential.h, 1)
+    rho = (masses[None, :] * w).sum(axis=1)
+    with np.errstate(invalid="ignore"):
+        e = np.where(r[..., None] > 0, d / r[..., None], 0.0)
+    grad = (masses[None, :, None] * w1[..., None] * e).sum(axis=1)
+    return {"rho": 0.5 * potential.a_rho * np.sum((rho - potential.rho0) ** 2),
+            "grad": 0.5 * potential.a_grad * np.sum(grad**2)}
+
+
+@pytest.mark.parametrize("lattice", lattices.LATTICES)
+@pytest.mark.parametrize("kernel", kernels.KERNELS)
+@pytest.mark.parametrize("terms", list(COEFFS))
+def test_forces_are_minus_the_energy_gradient(lattice, kernel, terms):
+    h = 2.3
+    s = _system(lattice, h)
+    pot = dynamics.DensityPotential(kernel, h, *COEFFS[terms], rho0=1.01)
+    _, force = pot.energy_and_forces(s.positions, s.box, s.masses)
+    eps = 1e-6
+    rng = np.random.default_rng(0)
+    for k in rng.choice(len(s.masses), 8, replace=False):
+        for d in range(2):
+            p = s.positions.copy()
+            p[k, d] += eps
+            up = sum(pot.energy_and_forces(p, s.box, s.masses)[0].values())
+            p[k, d] -= 2 * eps
+            down = sum(pot.energy_and_forces(p, s.box, s.masses)[0].values())
+            assert force[k, d] == pytest.approx(-(up - down) / (2 * eps), abs=1e-9)
+
+
+@pytest.mark.parametrize("lattice", lattices.LATTICES)
+def test_newtons_third_law_and_zero_total_force(lattice):
+    s = _system(lattice, 3.0, rms=0.15)
+    s.masses[:] = np.random.default_rng(1).uniform(0.5, 2.0, len(s.masses))
+    pot = dynamics.DensityPotential("smooth", 3.0, 1.0, 1.0, rho0=0.9)
+    _, force = pot.energy_and_forces(s.positions, s.box, s.masses)
+    assert np.abs(force.sum(axis=0)).max() < 1e-14 * np.abs(force).max() * len(force)
+    assert np.abs(force).max() > 1e-3
+
+
+@pytest.mark.parametrize("lattice", lattices.LATTICES)
+@pytest.mark.parametrize("kernel", kernels.KERNELS)
+def test_energy_matches_brute_force(lattice, kernel):
+    s = _system(lattice, 2.7, rms=0.2)
+    pot = dynamics.DensityPotential(kernel, 2.7, 0.8, 1.2, rho0=1.0)
+    fast, _ = pot.energy_and_forces(s.positions, s.box, s.masses)
+    slow = brute_force_energy(s.positions, s.box, s.masses, pot)
+    for term in ("rho", "grad"):
+        assert fast[term] == pytest.approx(slow[term], rel=1e-12)
+
+
+@pytest.mark.parametrize("lattice", lattices.LATTICES)
+def test_perfect_lattice_has_no_force(lattice):
+    s = _system(lattice, 3.0, rms=0.0)
+    rho0 = dynamics.stress_free_rho0(s, "lucy", 3.0)
+    pot = dynamics.DensityPotential("lucy", 3.0, 1.0, 1.0, rho0)
+    energies, force = pot.energy_and_forces(s.positions, s.box, s.masses)
+    assert np.abs(force).max() < 1e-15
+    assert energies["rho"] < 1e-28 and energies["grad"] < 1e-28
+
+
+def test_box_shorter_than_2h_is_refused():
+    s = system.perturbed_lattice("hexagonal", (3, 3), 0.02, 1)
+    pot = dynamics.DensityPotential("lucy", 3.0)
+    with pytest.raises(ValueError, match="shorter than 2h"):
+        pot.energy_and_forces(s.positions, s.box, s.masses)
+    with pytest.raises(ValueError, match="shorter than 2h"):
+        dynamics.simulate(s, pot, "rk4", 0.05, 10, 10)
