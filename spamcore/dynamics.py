@@ -47,7 +47,8 @@ class DensityPotential:
         force = np.empty_like(pos)
         energies = potentials.forces(pos, box, np.asarray(masses, dtype=np.float64), ii, jj,
                                      kernels.kernel_id(self.kernel), float(self.h),
-                                     self.coefficients, float(self.rho0), force)
+                                     self.coefficients, float(self.rho0), force,
+                                     potentials.pair_workspace(ii.size))
         return dict(zip(potentials.TERMS, energies, strict=True)), force
 
 
@@ -114,7 +115,8 @@ def simulate(system, potential, integrator, dt, steps, stride, skin=None, blowup
     ii, jj = neighbours.pair_list(pos, box, h + skin)
     ref = pos.copy()
     force = np.empty_like(pos)
-    energies = potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force)
+    energies = potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force,
+                                 potentials.pair_workspace(ii.size))
     kinetic = 0.5 * float(np.sum(masses[:, None] * vel**2))
     e_start = kinetic + sum(energies)
 

@@ -42,36 +42,43 @@ def _needs_rebuild(pos, vel, ref, box, dt, skin):
 
 
 @njit(cache=True)
-def _rk4_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h, coeffs, rho0):
-    """One RK4 step; on entry `force` is F(q), on exit F(q_new). Returns the energies at q_new."""
+def _rk4_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h, coeffs, rho0, geo, work):
+    """One RK4 step; on entry `force` is F(q), on exit F(q_new). Returns the energies at q_new.
+
+    work: scratch (5, N, 2) for q0, v0, Σ weights × v_stage, Σ weights × a_stage, v_stage.
+    """
     n = pos.shape[0]
-    q0, v0 = pos.copy(), vel.copy()
-    a1 = force * inv_m
-    dq = v0.copy()  # accumulates v1 + 2 v2 + 2 v3 + v4
-    dv = a1.copy()  # accumulates a1 + 2 a2 + 2 a3 + a4
-    a_prev = a1
-    v_prev = v0
+    q0, v0, dq, dv, vs = work[0], work[1], work[2], work[3], work[4]
+    q0[:] = pos
+    v0[:] = vel
+    dq[:] = vel
+    vs[:] = vel  # v of the previous stage
+    for k in range(n):
+        for d in range(2):
+            dv[k, d] = force[k, d] * inv_m[k, 0]
     for frac, weight in ((0.5, 2.0), (0.5, 2.0), (1.0, 1.0)):  # stages 2, 3, 4
-        v_stage = v0 + frac * dt * a_prev
         for k in range(n):
-            pos[k, 0] = q0[k, 0] + frac * dt * v_prev[k, 0]
-            pos[k, 1] = q0[k, 1] + frac * dt * v_prev[k, 1]
-        potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force)
-        a_prev = force * inv_m
-        dq += weight * v_stage
-        dv += weight * a_prev
-        v_prev = v_stage
-    pos[:] = q0 + (dt / 6.0) * dq
-    vel[:] = v0 + (dt / 6.0) * dv
-    return potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force)
+            for d in range(2):
+                pos[k, d] = q0[k, d] + frac * dt * vs[k, d]
+                vs[k, d] = v0[k, d] + frac * dt * force[k, d] * inv_m[k, 0]
+        potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, geo)
+        for k in range(n):
+            for d in range(2):
+                dq[k, d] += weight * vs[k, d]
+                dv[k, d] += weight * force[k, d] * inv_m[k, 0]
+    for k in range(n):
+        for d in range(2):
+            pos[k, d] = q0[k, d] + (dt / 6.0) * dq[k, d]
+            vel[k, d] = v0[k, d] + (dt / 6.0) * dv[k, d]
+    return potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, geo)
 
 
 @njit(cache=True)
-def _verlet_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h, coeffs, rho0):
+def _verlet_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h, coeffs, rho0, geo):
     """One velocity-Verlet step; `force` is F(q) on entry and F(q_new) on exit."""
     vel += 0.5 * dt * force * inv_m
     pos += dt * vel
-    energies = potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force)
+    energies = potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, geo)
     vel += 0.5 * dt * force * inv_m
     return energies
 
@@ -91,17 +98,20 @@ def advance(pos, vel, force, masses, box, kid, h, coeffs, rho0, integrator, dt, 
     kinetic = 0.0
     rebuilds = 0
     limit = blowup * max(abs(e_start), e_floor)
+    geo = np.empty((ii.size, 5))  # scratch of potentials.forces, one row per pair
+    work = np.empty((5, pos.shape[0], 2))  # scratch of the RK4 stages
     for step in range(nsteps):
         if _needs_rebuild(pos, vel, ref, box, dt, skin):
             ii, jj = _pair_list(pos, box, h + skin)
             ref[:] = pos
             rebuilds += 1
+            geo = np.empty((ii.size, 5))
         if integrator == RK4:
             energies = _rk4_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h,
-                                 coeffs, rho0)
+                                 coeffs, rho0, geo, work)
         else:
             energies = _verlet_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h,
-                                    coeffs, rho0)
+                                    coeffs, rho0, geo)
         kinetic = 0.5 * np.sum(masses * (vel[:, 0] ** 2 + vel[:, 1] ** 2))
         total = kinetic + energies[0] + energies[1]
         if not np.isfinite(total):
