@@ -67,6 +67,11 @@ properties:
             properties:
               rho: {type: number, minimum: 0, description: a_rho of 1/2 (rho - rho0)^2}
               grad: {type: number, minimum: 0, description: a_grad of 1/2 |grad rho|^2}
+              curv:
+                type: number
+                minimum: 0
+                default: 0
+                description: a_curv of 1/2 (rho_xx - rho_yy)^2 + 2 rho_xy^2
           rho0:
             description: target density; null for the perfect lattice's site density
             type: [number, "null"]

@@ -26,17 +26,19 @@ class BlowUp(RuntimeError):
 
 @dataclass(frozen=True)
 class DensityPotential:
-    """Φ = Σ_i [a_ρ ½(ρ_i − ρ0)² + a_∇ ½|∇ρ_i|²] with weight function `kernel` of range h."""
+    """Φ = Σ_i [a_ρ ½(ρ_i − ρ0)² + a_∇ ½|∇ρ_i|² + a_c (½(ρ_xx − ρ_yy)² + 2ρ_xy²)_i] with
+    weight function `kernel` of range h (see `spamcore.potentials`)."""
 
     kernel: str
     h: float
     a_rho: float = 1.0
     a_grad: float = 0.0
     rho0: float = 1.0
+    a_curv: float = 0.0
 
     @property
     def coefficients(self):
-        return np.array([self.a_rho, self.a_grad], dtype=np.float64)
+        return np.array([self.a_rho, self.a_grad, self.a_curv], dtype=np.float64)
 
     def energy_and_forces(self, positions, box, masses):
         """({term: energy}, forces (N, 2)) at the given positions (pair list built afresh)."""

@@ -94,18 +94,18 @@ def advance(pos, vel, force, masses, box, kid, h, coeffs, rho0, integrator, dt, 
     """
     inv_m = np.empty((masses.size, 1))
     inv_m[:, 0] = 1.0 / masses
-    energies = (0.0, 0.0)
+    energies = (0.0, 0.0, 0.0)
     kinetic = 0.0
     rebuilds = 0
     limit = blowup * max(abs(e_start), e_floor)
-    geo = np.empty((ii.size, 5))  # scratch of potentials.forces, one row per pair
+    geo = np.empty((ii.size, potentials.GEO))  # scratch of potentials.forces, a row a pair
     work = np.empty((5, pos.shape[0], 2))  # scratch of the RK4 stages
     for step in range(nsteps):
         if _needs_rebuild(pos, vel, ref, box, dt, skin):
             ii, jj = _pair_list(pos, box, h + skin)
             ref[:] = pos
             rebuilds += 1
-            geo = np.empty((ii.size, 5))
+            geo = np.empty((ii.size, potentials.GEO))
         if integrator == RK4:
             energies = _rk4_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h,
                                  coeffs, rho0, geo, work)
@@ -113,7 +113,7 @@ def advance(pos, vel, force, masses, box, kid, h, coeffs, rho0, integrator, dt, 
             energies = _verlet_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h,
                                     coeffs, rho0, geo)
         kinetic = 0.5 * np.sum(masses * (vel[:, 0] ** 2 + vel[:, 1] ** 2))
-        total = kinetic + energies[0] + energies[1]
+        total = kinetic + energies[0] + energies[1] + energies[2]
         if not np.isfinite(total):
             return NONFINITE, step + 1, ii, jj, energies, kinetic, rebuilds
         if abs(total - e_start) > limit:

@@ -28,6 +28,7 @@ class Lattice:
     primitive_vectors: np.ndarray  # (2, 2) rows a1, a2
     primitive_basis: np.ndarray  # (nbp, 2) site positions in the primitive cell
     nearest_neighbour_distance: float
+    sublattice: tuple  # primitive-basis index of each rectangular-cell basis site
 
     @property
     def number_density(self):
@@ -44,6 +45,7 @@ def _square():
         np.array([[a, 0.0], [0.0, a]]),
         np.array([[0.0, 0.0]]),
         a,
+        (0,),
     )
 
 
@@ -57,6 +59,7 @@ def _triangular():
         np.array([[a, 0.0], [0.5 * a, 0.5 * s]]),
         np.array([[0.0, 0.0]]),
         a,
+        (0, 0),
     )
 
 
@@ -71,6 +74,7 @@ def _hexagonal():
         np.array([[s, 0.0], [0.5 * s, 1.5 * b]]),
         np.array([[0.0, 0.0], [0.0, b]]),
         b,
+        (0, 1, 0, 1),  # A sites have their B neighbour at +b in y
     )
 
 
@@ -99,6 +103,16 @@ def positions(name, nx, ny):
     origins = np.column_stack([ix.ravel() * lx, iy.ravel() * ly])
     pos = (origins[:, None, :] + lat.basis[None, :, :]).reshape(-1, 2)
     return pos, np.array([nx * lx, ny * ly])
+
+
+def sublattices(name, nx, ny):
+    """Primitive-basis index of every site of `positions(name, nx, ny)`."""
+    return np.tile(np.array(lattice(name).sublattice), nx * ny)
+
+
+def reciprocal_vectors(name):
+    """Rows b1, b2 with a_i · b_j = 2π δ_ij."""
+    return 2.0 * np.pi * np.linalg.inv(lattice(name).primitive_vectors).T
 
 
 def cells_for_range(name, h):

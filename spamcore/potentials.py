@@ -1,13 +1,23 @@
 """Density-dependent potentials and their analytic forces, in numba.
 
-With ρ_i = Σ_j m_j w(r_ij) (self term included) and (∇ρ)_i = Σ_j m_j ∇_i w(r_ij):
+With ρ_i = Σ_j m_j w(r_ij) (self term included), (∇ρ)_i = Σ_j m_j ∇_i w(r_ij) and the
+curvatures (ρ_ab)_i = Σ_j m_j ∂_a∂_b w(r_ij):
 
-    Φ = Σ_i [ a_ρ ½ (ρ_i − ρ0)² + a_∇ ½ |∇ρ_i|² ].
+    Φ = Σ_i [ a_ρ ½ (ρ_i − ρ0)² + a_∇ ½ |∇ρ_i|² + a_c (½ (ρ_xx − ρ_yy)_i² + 2 (ρ_xy)_i²) ].
 
-For a pair (i, j), x = r_i − r_j, e = x/r, H = w″ e eᵀ + (w′/r)(1 − e eᵀ) (the Hessian of
-w(|x|)), the force on i is
+For a pair (i, j), x = r_i − r_j = r (cos θ, sin θ), e = x/r, H = w″ e eᵀ + (w′/r)(1 − e eᵀ)
+(the Hessian of w(|x|)) and s(r) = w″ − w′/r:
 
-    F_i = −a_ρ [(ρ_i − ρ0) m_j + (ρ_j − ρ0) m_i] w′ e − a_∇ H (m_j ∇ρ_i − m_i ∇ρ_j),
+* the curvature term is a_c ½ Σ_i (A_i² + B_i²) with A_i + i B_i = Σ_j m_j s(r_ij) e^{2iθ_ij}
+  (ρ_xx − ρ_yy = s cos 2θ, 2ρ_xy = s sin 2θ per pair), which vanishes on lattices with
+  three-, four- or six-fold symmetry;
+* the force on i is
+
+    F_i = −a_ρ [(ρ_i − ρ0) m_j + (ρ_j − ρ0) m_i] w′ e − a_∇ H (m_j ∇ρ_i − m_i ∇ρ_j)
+          − a_c [P ∇(s cos 2θ) + Q ∇(s sin 2θ)],   P = m_j A_i + m_i A_j, Q = m_j B_i + m_i B_j,
+
+  with ∇(s cos 2θ) = s′ cos 2θ e − (2s/r) sin 2θ e_θ, ∇(s sin 2θ) = s′ sin 2θ e +
+  (2s/r) cos 2θ e_θ, e_θ = (−sin θ, cos θ) and s′ = w‴ − w″/r + w′/r² (hence w‴);
 
 and F_j gets the opposite (Newton's third law pair by pair).
 """
@@ -17,24 +27,26 @@ from numba import njit
 
 from spamcore import kernels
 
-TERMS = ("rho", "grad")  # order of the coefficients and of the energies returned
+TERMS = ("rho", "grad", "curv")  # order of the coefficients and of the energies returned
+GEO = 7  # columns of the per-pair scratch: e_x, e_y, w′, w′/r, s = w″ − w′/r, s′, 1/r
 
 
 def pair_workspace(npairs):
     """Scratch array of `forces` for a pair list of npairs pairs (reused between calls)."""
-    return np.empty((npairs, 5))
+    return np.empty((npairs, GEO))
 
 
 @njit(cache=True)
-def _density_gradient_geometry(pos, box, masses, ii, jj, kid, h, geo):
-    """ρ_i = m_i w(0) + Σ_j m_j w_ij and ∇ρ_i = Σ_j m_j w′_ij e_ij, in one pass over the pairs.
+def _pair_sums(pos, box, masses, ii, jj, kid, h, geo):
+    """ρ_i, ∇ρ_i and the curvature combinations A_i, B_i, in one pass over the pairs.
 
-    Stores per pair in geo what the force pass needs: e_x, e_y, w′, w′/r and w″ − w′/r
-    (so that H v = (w′/r) v + (w″ − w′/r) e (e·v)).
+    Stores per pair in geo what the force pass needs (columns of GEO), so that
+    H v = (w′/r) v + s e (e·v).
     """
     n = masses.size
     rho = masses * kernels.derivatives(kid, 0.0, h)[0]
     grad = np.zeros((n, 2))
+    curv = np.zeros((n, 2))  # A = ρ_xx − ρ_yy, B = 2 ρ_xy
     lx, ly = box[0], box[1]
     ilx, ily = 1.0 / lx, 1.0 / ly
     for p in range(ii.size):
@@ -44,15 +56,18 @@ def _density_gradient_geometry(pos, box, masses, ii, jj, kid, h, geo):
         x -= lx * np.floor(x * ilx + 0.5)  # minimum image
         y -= ly * np.floor(y * ily + 0.5)
         r = np.sqrt(x * x + y * y)
-        w, w1, w2, _ = kernels.derivatives(kid, r, h)
+        w, w1, w2, w3 = kernels.derivatives(kid, r, h)
         ir = 1.0 / r
         ex, ey = x * ir, y * ir
         t = w1 * ir
+        s = w2 - t
         geo[p, 0] = ex
         geo[p, 1] = ey
         geo[p, 2] = w1
         geo[p, 3] = t
-        geo[p, 4] = w2 - t
+        geo[p, 4] = s
+        geo[p, 5] = w3 - (w2 - t) * ir  # s′ = w‴ − w″/r + w′/r²
+        geo[p, 6] = ir
         mi, mj = masses[i], masses[j]
         rho[i] += mj * w
         rho[j] += mi * w
@@ -61,40 +76,55 @@ def _density_gradient_geometry(pos, box, masses, ii, jj, kid, h, geo):
         grad[i, 1] += mj * gy
         grad[j, 0] -= mi * gx
         grad[j, 1] -= mi * gy
-    return rho, grad
+        a, b = s * (ex * ex - ey * ey), s * 2.0 * ex * ey  # even in x: same at both ends
+        curv[i, 0] += mj * a
+        curv[i, 1] += mj * b
+        curv[j, 0] += mi * a
+        curv[j, 1] += mi * b
+    return rho, grad, curv
 
 
 @njit(cache=True)
 def forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, geo):
-    """Write −∂Φ/∂r_i into `force` (N, 2); return the energies (Φ_ρ, Φ_∇ρ) with coefficients.
+    """Write −∂Φ/∂r_i into `force` (N, 2); return the energies (Φ_ρ, Φ_∇ρ, Φ_∇∇ρ).
 
-    geo: scratch array of at least (len(ii), 5), see `pair_workspace`.
+    coeffs = (a_ρ, a_∇, a_c); geo: scratch of at least (len(ii), GEO), see `pair_workspace`.
     """
-    a_rho, a_grad = coeffs[0], coeffs[1]
-    rho, grad = _density_gradient_geometry(pos, box, masses, ii, jj, kid, h, geo)
+    a_rho, a_grad, a_curv = coeffs[0], coeffs[1], coeffs[2]
+    rho, grad, curv = _pair_sums(pos, box, masses, ii, jj, kid, h, geo)
     drho = rho - rho0
     force[:] = 0.0
     for p in range(ii.size):
         i, j = ii[p], jj[p]
         ex, ey, w1 = geo[p, 0], geo[p, 1], geo[p, 2]
-        c = a_rho * (drho[i] * masses[j] + drho[j] * masses[i]) * w1
+        mi, mj = masses[i], masses[j]
+        c = a_rho * (drho[i] * mj + drho[j] * mi) * w1
         fx, fy = c * ex, c * ey
         if a_grad != 0.0:
-            vx = masses[j] * grad[i, 0] - masses[i] * grad[j, 0]
-            vy = masses[j] * grad[i, 1] - masses[i] * grad[j, 1]
+            vx = mj * grad[i, 0] - mi * grad[j, 0]
+            vy = mj * grad[i, 1] - mi * grad[j, 1]
             t, s = geo[p, 3], geo[p, 4]
             sev = s * (ex * vx + ey * vy)
             fx += a_grad * (t * vx + sev * ex)
             fy += a_grad * (t * vy + sev * ey)
+        if a_curv != 0.0:
+            s, ds, ir = geo[p, 4], geo[p, 5], geo[p, 6]
+            c2, s2 = ex * ex - ey * ey, 2.0 * ex * ey
+            pa = mj * curv[i, 0] + mi * curv[j, 0]
+            qb = mj * curv[i, 1] + mi * curv[j, 1]
+            radial = a_curv * ds * (pa * c2 + qb * s2)
+            tangential = a_curv * 2.0 * s * ir * (qb * c2 - pa * s2)
+            fx += radial * ex - tangential * ey
+            fy += radial * ey + tangential * ex
         force[i, 0] -= fx
         force[i, 1] -= fy
         force[j, 0] += fx
         force[j, 1] += fy
-    return 0.5 * a_rho * np.sum(drho * drho), 0.5 * a_grad * np.sum(grad * grad)
+    return (0.5 * a_rho * np.sum(drho * drho), 0.5 * a_grad * np.sum(grad * grad),
+            0.5 * a_curv * np.sum(curv * curv))
 
 
 @njit(cache=True)
 def density(pos, box, masses, ii, jj, kid, h):
     """Site densities ρ_i = Σ_j m_j w(r_ij), self term included."""
-    return _density_gradient_geometry(pos, box, masses, ii, jj, kid, h,
-                                      np.empty((ii.size, 5)))[0]
+    return _pair_sums(pos, box, masses, ii, jj, kid, h, np.empty((ii.size, GEO)))[0]

@@ -1,8 +1,9 @@
 """MD scenes: a named set of parameters → a perturbed lattice run → an xarray Dataset.
 
 A scene is a dict with the keys lattice, cells [nx, ny], kernel, h, mass, coefficients
-{rho, grad}, rho0 (None: the perfect lattice's site density, a stress-free start),
-integrator, dt, steps, stride, seed, displacement_rms and skin (Verlet skin of the pair list).
+{rho, grad, curv (optional, default 0)}, rho0 (None: the perfect lattice's site density, a
+stress-free start), integrator, dt, steps, stride, seed, displacement_rms and skin (Verlet
+skin of the pair list).
 """
 
 import numpy as np
@@ -17,6 +18,7 @@ VARIABLES = {
     "potential_energy": ("potential energy Phi (all terms)", "E"),
     "potential_rho": ("density term a_rho/2 sum_i (rho_i - rho0)^2", "E"),
     "potential_grad": ("gradient term a_grad/2 sum_i |grad rho_i|^2", "E"),
+    "potential_curv": ("curvature term a_curv sum_i [(rho_xx - rho_yy)^2/2 + 2 rho_xy^2]", "E"),
     "total_energy": ("total energy", "E"),
     "energy_error": ("total-energy error (E - E0)/|E0|", "1"),
     "rms_displacement": ("rms displacement from the lattice sites (mean removed)", "l"),
@@ -37,7 +39,7 @@ def build(scene):
         rho0 = dynamics.stress_free_rho0(start, scene["kernel"], scene["h"])
     coeffs = scene["coefficients"]
     potential = dynamics.DensityPotential(scene["kernel"], scene["h"], coeffs["rho"],
-                                          coeffs["grad"], rho0)
+                                          coeffs["grad"], rho0, coeffs.get("curv", 0.0))
     return start, potential
 
 
@@ -131,6 +133,7 @@ def scene_attributes(name, scene, start, potential, traj, b):
         "mass": float(scene["mass"]),
         "a_rho": float(potential.a_rho),
         "a_grad": float(potential.a_grad),
+        "a_curv": float(potential.a_curv),
         "rho0": float(potential.rho0),
         "integrator": scene["integrator"],
         "dt": float(scene["dt"]),

@@ -5,7 +5,8 @@ import pytest
 
 from spamcore import dynamics, kernels, lattices, system
 
-COEFFS = {"rho": (1.0, 0.0), "grad": (0.0, 1.0), "both": (0.7, 1.3)}
+COEFFS = {"rho": (1.0, 0.0, 0.0), "grad": (0.0, 1.0, 0.0), "curv": (0.0, 0.0, 1.0),
+          "all": (0.7, 1.3, 0.9)}
 
 
 def _system(lattice, h, rms=0.08, seed=4):
@@ -19,12 +20,20 @@ def brute_force_energy(positions, box, masses, potential):
     r = np.hypot(d[..., 0], d[..., 1])
     w = kernels.weight(potential.kernel, r, potential.h)
     w1 = kernels.weight(potential.kernel, r, potential.h, 1)
+    w2 = kernels.weight(potential.kernel, r, potential.h, 2)
     rho = (masses[None, :] * w).sum(axis=1)
-    with np.errstate(invalid="ignore"):
-        e = np.where(r[..., None] > 0, d / r[..., None], 0.0)
+    off = r > 0
+    safe = np.where(off, r, 1.0)
+    e = np.where(off[..., None], d / safe[..., None], 0.0)
     grad = (masses[None, :, None] * w1[..., None] * e).sum(axis=1)
+    # ρ_ab = Σ_j m_j [w″ e_a e_b + (w′/r)(δ_ab − e_a e_b)], as the paper's ρ_xx = w′y²/r³ + w″x²/r²
+    t = np.where(off, w1 / safe, 0.0)
+    rxx = (masses * (w2 * e[..., 0] ** 2 + t * e[..., 1] ** 2)).sum(axis=1)
+    ryy = (masses * (w2 * e[..., 1] ** 2 + t * e[..., 0] ** 2)).sum(axis=1)
+    rxy = (masses * (w2 - t) * e[..., 0] * e[..., 1]).sum(axis=1)
     return {"rho": 0.5 * potential.a_rho * np.sum((rho - potential.rho0) ** 2),
-            "grad": 0.5 * potential.a_grad * np.sum(grad**2)}
+            "grad": 0.5 * potential.a_grad * np.sum(grad**2),
+            "curv": potential.a_curv * np.sum(0.5 * (rxx - ryy) ** 2 + 2 * rxy**2)}
 
 
 @pytest.mark.parametrize("lattice", lattices.LATTICES)
@@ -33,7 +42,8 @@ def brute_force_energy(positions, box, masses, potential):
 def test_forces_are_minus_the_energy_gradient(lattice, kernel, terms):
     h = 2.3
     s = _system(lattice, h)
-    pot = dynamics.DensityPotential(kernel, h, *COEFFS[terms], rho0=1.01)
+    a_rho, a_grad, a_curv = COEFFS[terms]
+    pot = dynamics.DensityPotential(kernel, h, a_rho, a_grad, rho0=1.01, a_curv=a_curv)
     _, force = pot.energy_and_forces(s.positions, s.box, s.masses)
     eps = 1e-6
     rng = np.random.default_rng(0)
@@ -51,7 +61,7 @@ def test_forces_are_minus_the_energy_gradient(lattice, kernel, terms):
 def test_newtons_third_law_and_zero_total_force(lattice):
     s = _system(lattice, 3.0, rms=0.15)
     s.masses[:] = np.random.default_rng(1).uniform(0.5, 2.0, len(s.masses))
-    pot = dynamics.DensityPotential("smooth", 3.0, 1.0, 1.0, rho0=0.9)
+    pot = dynamics.DensityPotential("smooth", 3.0, 1.0, 1.0, rho0=0.9, a_curv=1.0)
     _, force = pot.energy_and_forces(s.positions, s.box, s.masses)
     assert np.abs(force.sum(axis=0)).max() < 1e-14 * np.abs(force).max() * len(force)
     assert np.abs(force).max() > 1e-3
@@ -61,10 +71,10 @@ def test_newtons_third_law_and_zero_total_force(lattice):
 @pytest.mark.parametrize("kernel", kernels.KERNELS)
 def test_energy_matches_brute_force(lattice, kernel):
     s = _system(lattice, 2.7, rms=0.2)
-    pot = dynamics.DensityPotential(kernel, 2.7, 0.8, 1.2, rho0=1.0)
+    pot = dynamics.DensityPotential(kernel, 2.7, 0.8, 1.2, rho0=1.0, a_curv=0.6)
     fast, _ = pot.energy_and_forces(s.positions, s.box, s.masses)
     slow = brute_force_energy(s.positions, s.box, s.masses, pot)
-    for term in ("rho", "grad"):
+    for term in ("rho", "grad", "curv"):
         assert fast[term] == pytest.approx(slow[term], rel=1e-12)
 
 
@@ -72,10 +82,10 @@ def test_energy_matches_brute_force(lattice, kernel):
 def test_perfect_lattice_has_no_force(lattice):
     s = _system(lattice, 3.0, rms=0.0)
     rho0 = dynamics.stress_free_rho0(s, "lucy", 3.0)
-    pot = dynamics.DensityPotential("lucy", 3.0, 1.0, 1.0, rho0)
+    pot = dynamics.DensityPotential("lucy", 3.0, 1.0, 1.0, rho0, a_curv=1.0)
     energies, force = pot.energy_and_forces(s.positions, s.box, s.masses)
     assert np.abs(force).max() < 1e-15
-    assert energies["rho"] < 1e-28 and energies["grad"] < 1e-28
+    assert max(energies.values()) < 1e-28
 
 
 def test_box_shorter_than_2h_is_refused():

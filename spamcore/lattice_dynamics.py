@@ -1,0 +1,165 @@
+"""Lattice dynamics of the perfect lattices: exact Hessian, dynamical matrix, phonons.
+
+Φ = ½ Σ_i |ξ_i|² with the residuals ξ_i = (√a_ρ (ρ_i − ρ0), √a_∇ ∇ρ_i, √a_c A_i, √a_c B_i)
+(A = ρ_xx − ρ_yy, B = 2ρ_xy, see `spamcore.potentials`).  On the perfect lattice every
+residual vanishes, so the Hessian is exactly JᵀJ, J = ∂ξ/∂r: no second derivatives of the
+residuals survive.  Per pair, with x = r_i − r_j, the derivative of i's residual terms with
+respect to x is the 5 × 2 block
+
+    β(x) = m [ w′ eᵀ ;  (w′/r) 1 + s e eᵀ ;  ∇(s cos 2θ)ᵀ ;  ∇(s sin 2θ)ᵀ ],   s = w″ − w′/r,
+
+entering ∂ξ_i/∂r_i with + and ∂ξ_i/∂r_j with −.  For Bloch waves u_t = U_t e^{ik·r_t} the
+dynamical matrix of the primitive basis is D(k) = J(k)ᴴ J(k) / m with
+J(k)_{s,t} = Σ_{j ∈ t} (δ_st − e^{ik·(r_j − r_s)}) β(r_s − r_j).
+"""
+
+import numpy as np
+
+from spamcore import kernels, lattices, neighbours
+
+RESIDUALS = 5  # density, gradient x, gradient y, A, B
+
+
+def pair_blocks(d, kernel, h, mass=1.0):
+    """β(x) for separations x (…, 2): the (…, 5, 2) derivative blocks of the residual terms."""
+    d = np.asarray(d, dtype=np.float64)
+    r = np.hypot(d[..., 0], d[..., 1])
+    w1, w2, w3 = (kernels.weight(kernel, r, h, n) for n in (1, 2, 3))
+    e = d / r[..., None]
+    t = w1 / r
+    s = w2 - t
+    ds = w3 - s / r
+    c2 = e[..., 0] ** 2 - e[..., 1] ** 2
+    s2 = 2.0 * e[..., 0] * e[..., 1]
+    etheta = np.stack([-e[..., 1], e[..., 0]], axis=-1)
+    block = np.empty((*r.shape, RESIDUALS, 2))
+    block[..., 0, :] = w1[..., None] * e
+    block[..., 1:3, :] = (t[..., None, None] * np.eye(2)
+                          + s[..., None, None] * e[..., :, None] * e[..., None, :])
+    block[..., 3, :] = (ds * c2)[..., None] * e - (2 * s / r * s2)[..., None] * etheta
+    block[..., 4, :] = (ds * s2)[..., None] * e + (2 * s / r * c2)[..., None] * etheta
+    return mass * block
+
+
+def weights(a_rho, a_grad, a_curv):
+    """√a of each residual row."""
+    return np.sqrt([a_rho, a_grad, a_grad, a_curv, a_curv])
+
+
+def _directed_pairs(positions, box, h):
+    """All ordered pairs (i, j), i ≠ j, within h and their minimum-image x_ij = r_i − r_j."""
+    neighbours.check_box(box, h)
+    ii, jj = neighbours.pair_list(positions, box, h)
+    i = np.concatenate([ii, jj])
+    j = np.concatenate([jj, ii])
+    d = positions[i] - positions[j]
+    return i, j, d - box * np.floor(d / box + 0.5)
+
+
+def jacobian(positions, box, kernel, h, coefficients, mass=1.0):
+    """J = ∂ξ/∂r (5N × 2N) of a periodic configuration (rows site-major, then residual)."""
+    n = len(positions)
+    i, j, d = _directed_pairs(np.asarray(positions, dtype=np.float64), box, h)
+    blocks = pair_blocks(d, kernel, h, mass) * weights(*coefficients)[:, None]
+    jac = np.zeros((n, RESIDUALS, n, 2))
+    np.add.at(jac, (i, slice(None), i), blocks)
+    np.add.at(jac, (i, slice(None), j), -blocks)
+    return jac.reshape(n * RESIDUALS, 2 * n)
+
+
+def hessian(lattice, cells, kernel, h, coefficients, mass=1.0):
+    """Exact Hessian ∂²Φ/∂r∂r (2N × 2N) of the perfect periodic lattice of `cells`."""
+    pos, box = lattices.positions(lattice, *cells)
+    jac = jacobian(pos, box, kernel, h, coefficients, mass)
+    return jac.T @ jac
+
+
+def mode_count(eigenvalues, tolerance=1e-9):
+    """(number of zero modes, smallest nonzero eigenvalue); zero means |λ| ≤ tolerance λ_max."""
+    ev = np.sort(np.asarray(eigenvalues))
+    cut = tolerance * ev[-1]
+    zero = np.abs(ev) <= cut
+    nonzero = ev[~zero]
+    return int(zero.sum()), float(nonzero.min()) if nonzero.size else float("nan")
+
+
+def _basis_neighbours(lattice, kernel, h, mass, coefficients):
+    """For each primitive basis site s: neighbour sublattices t, separations r_j − r_s, blocks."""
+    lat = lattices.lattice(lattice)
+    cells = lattices.cells_for_range(lattice, h)
+    pos, box = lattices.positions(lattice, *cells)
+    sub = lattices.sublattices(lattice, *cells)
+    i, j, d = _directed_pairs(pos, box, h)
+    out = []
+    for s in range(len(lat.primitive_basis)):
+        site = int(np.nonzero(sub == s)[0][0])
+        mine = i == site
+        blocks = pair_blocks(d[mine], kernel, h, mass) * weights(*coefficients)[:, None]
+        out.append((sub[j[mine]], -d[mine], blocks))
+    return out
+
+
+def dynamical_matrices(lattice, kvectors, kernel, h, coefficients, mass=1.0):
+    """D(k) (K, 2nb, 2nb) of the primitive basis at each wavevector (rows of kvectors)."""
+    nb = len(lattices.lattice(lattice).primitive_basis)
+    k = np.atleast_2d(np.asarray(kvectors, dtype=np.float64))
+    jk = np.zeros((len(k), nb, RESIDUALS, nb, 2), dtype=complex)
+    for s, (t, sep, blocks) in enumerate(_basis_neighbours(lattice, kernel, h, mass,
+                                                           coefficients)):
+        jk[:, s, :, s, :] += blocks.sum(axis=0)
+        phase = np.exp(1j * k @ sep.T)  # (K, pairs)
+        for target in range(nb):
+            sel = t == target
+            jk[:, s, :, target, :] -= np.einsum("kp,pab->kab", phase[:, sel], blocks[sel])
+    jk = jk.reshape(len(k), nb * RESIDUALS, 2 * nb)
+    return np.einsum("kra,krb->kab", jk.conj(), jk) / mass
+
+
+def allowed_wavevectors(lattice, cells):
+    """The distinct Bloch wavevectors (mod the reciprocal lattice) of a periodic box of cells."""
+    lx, ly = lattices.lattice(lattice).cell
+    nx, ny = cells
+    n, m = np.meshgrid(np.arange(2 * nx), np.arange(2 * ny), indexing="ij")
+    k = 2 * np.pi * np.column_stack([n.ravel() / (nx * lx), m.ravel() / (ny * ly)])
+    frac = np.round((k @ lattices.lattice(lattice).primitive_vectors.T / (2 * np.pi)) % 1.0, 9)
+    _, first = np.unique(frac % 1.0, axis=0, return_index=True)
+    return k[np.sort(first)]
+
+
+SYMMETRY_POINTS = {
+    "square": ("Γ", "X", "M", "Γ"),
+    "triangular": ("Γ", "M", "K", "Γ"),
+    "hexagonal": ("Γ", "M", "K", "Γ"),
+}
+
+
+def symmetry_points(lattice):
+    """Cartesian wavevectors of the lattice's high-symmetry points."""
+    b1, b2 = lattices.reciprocal_vectors(lattice)
+    if lattice == "square":
+        return {"Γ": np.zeros(2), "X": 0.5 * b1, "M": 0.5 * (b1 + b2)}
+    return {"Γ": np.zeros(2), "M": 0.5 * b2, "K": (2 * b1 + b2) / 3.0}
+
+
+def symmetry_path(lattice, points_per_segment=60):
+    """(k vectors, path length coordinate, [(label, coordinate)]) along Γ–X–M–Γ or Γ–M–K–Γ."""
+    pts = symmetry_points(lattice)
+    labels = SYMMETRY_POINTS[lattice]
+    ks, coords, ticks, start = [], [], [(labels[0], 0.0)], 0.0
+    for a, b in zip(labels[:-1], labels[1:], strict=True):
+        f = np.linspace(0.0, 1.0, points_per_segment, endpoint=False)
+        seg = pts[a] + f[:, None] * (pts[b] - pts[a])
+        length = np.linalg.norm(pts[b] - pts[a])
+        ks.append(seg)
+        coords.append(start + f * length)
+        start += length
+        ticks.append((b, start))
+    ks.append(pts[labels[-1]][None, :])
+    coords.append(np.array([start]))
+    return np.concatenate(ks), np.concatenate(coords), ticks
+
+
+def frequencies(dynamical):
+    """ω = √λ of each D(k) (sorted branches; round-off negatives clipped to 0)."""
+    ev = np.linalg.eigvalsh(dynamical)
+    return np.sqrt(np.clip(ev, 0.0, None))

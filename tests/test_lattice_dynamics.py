@@ -1,0 +1,142 @@
+"""Lattice dynamics and elastic constants: exact Hessian, D(k), strained-lattice energies."""
+
+import numpy as np
+import pytest
+from scipy.optimize import least_squares
+
+from spamcore import dynamics, elastic, kernels, lattice_dynamics, lattice_sums, lattices, system
+
+POTENTIALS = {"rho": (1.0, 0.0, 0.0), "rho_grad": (1.0, 1.0, 0.0), "rho_curv": (1.0, 0.0, 1.0),
+              "rho_grad_curv": (1.0, 1.0, 1.0)}
+SMALL = {"square": (6, 6), "triangular": (6, 4), "hexagonal": (4, 3)}
+
+
+@pytest.mark.parametrize("lattice", lattices.LATTICES)
+@pytest.mark.parametrize("potential", ["rho", "rho_grad_curv"])
+@pytest.mark.parametrize("kernel", kernels.KERNELS)
+def test_hessian_matches_finite_differences_of_forces(lattice, potential, kernel):
+    h, cells = 2.6, lattices.cells_for_range(lattice, 2.6)
+    a_rho, a_grad, a_curv = POTENTIALS[potential]
+    start = system.perturbed_lattice(lattice, cells, 0.0, 0)
+    rho0 = dynamics.stress_free_rho0(start, kernel, h)
+    pot = dynamics.DensityPotential(kernel, h, a_rho, a_grad, rho0, a_curv)
+    hess = lattice_dynamics.hessian(lattice, cells, kernel, h, POTENTIALS[potential])
+    eps, sites = 1e-6, start.lattice_sites
+    for col in np.random.default_rng(1).choice(2 * len(sites), 6, replace=False):
+        k, d = divmod(col, 2)
+        pos = sites.copy()
+        pos[k, d] += eps
+        up = pot.energy_and_forces(pos, start.box, start.masses)[1]
+        pos[k, d] -= 2 * eps
+        down = pot.energy_and_forces(pos, start.box, start.masses)[1]
+        fd = -(up - down).ravel() / (2 * eps)
+        np.testing.assert_allclose(hess[:, col], fd, rtol=0, atol=1e-8 * np.abs(hess).max())
+
+
+@pytest.mark.parametrize("lattice", lattices.LATTICES)
+@pytest.mark.parametrize("potential", list(POTENTIALS))
+def test_dynamical_matrix_is_hermitian_and_folds_to_the_hessian(lattice, potential):
+    cells = SMALL[lattice]
+    k = lattice_dynamics.allowed_wavevectors(lattice, cells)
+    assert len(k) * len(lattices.lattice(lattice).primitive_basis) == len(
+        lattices.positions(lattice, *cells)[0])
+    dk = lattice_dynamics.dynamical_matrices(lattice, k, "lucy", 3.0, POTENTIALS[potential])
+    np.testing.assert_allclose(dk, np.conj(np.transpose(dk, (0, 2, 1))), atol=1e-15)
+    hess = lattice_dynamics.hessian(lattice, cells, "lucy", 3.0, POTENTIALS[potential])
+    np.testing.assert_allclose(np.sort(np.linalg.eigvalsh(dk).ravel()),
+                               np.linalg.eigvalsh(hess), atol=1e-13)
+
+
+@pytest.mark.parametrize("lattice", lattices.LATTICES)
+@pytest.mark.parametrize("potential", list(POTENTIALS))
+def test_translations_are_the_two_zero_modes_at_k0(lattice, potential):
+    d0 = lattice_dynamics.dynamical_matrices(lattice, [[0.0, 0.0]], "smooth", 3.0,
+                                             POTENTIALS[potential])[0]
+    ev = np.linalg.eigvalsh(d0)
+    assert np.all(np.abs(ev[:2]) < 1e-14)
+    n = len(lattices.lattice(lattice).primitive_basis)
+    translation = np.tile([1.0, 0.0], n)
+    np.testing.assert_allclose(d0 @ translation, 0.0, atol=1e-14)
+
+
+def test_density_potential_leaves_one_zero_mode_per_particle():
+    """N constraints ρ_i = ρ0 against 2N coordinates: at least N zero modes."""
+    for lattice, cells in SMALL.items():
+        n = len(lattices.positions(lattice, *cells)[0])
+        ev = np.linalg.eigvalsh(lattice_dynamics.hessian(lattice, cells, "lucy", 3.0,
+                                                         POTENTIALS["rho"]))
+        zero, _ = lattice_dynamics.mode_count(ev)
+        assert zero >= n
+
+
+@pytest.mark.parametrize("lattice", lattices.LATTICES)
+def test_unrelaxed_density_elastic_constants_are_the_papers_sums(lattice):
+    c = elastic.elastic_constants(lattice, "lucy", 3.0, POTENTIALS["rho"], relaxed=False)
+    sums = lattice_sums.lattice_sums(lattice, "lucy", 3.0)
+    for key in ("C11", "C12"):
+        assert c[key] == pytest.approx(sums[key], rel=1e-12)
+    assert abs(c["C44"]) < 1e-14
+
+
+@pytest.mark.parametrize("lattice", lattices.LATTICES)
+@pytest.mark.parametrize("potential", ["rho", "rho_grad"])
+def test_c44_vanishes_without_the_curvature_term(lattice, potential):
+    c = elastic.elastic_constants(lattice, "lucy", 3.0, POTENTIALS[potential])
+    assert abs(c["C44"]) < 1e-12 * c["C11"]
+
+
+def site_residuals(lattice, kernel, h, strain, shift):
+    """ξ of the basis sites of an open patch, strained homogeneously, sublattice 1 shifted."""
+    lat = lattices.lattice(lattice)
+    n = 2 * int(np.ceil(1.5 * h / min(lat.cell))) + 3
+    pos, _ = lattices.positions(lattice, n, n)
+    sub = lattices.sublattices(lattice, n, n)
+    exx, eyy, exy = strain
+    deform = np.array([[1 + exx, exy / 2], [exy / 2, 1 + eyy]])
+    pos = pos @ deform.T + np.where(sub[:, None] == 1, shift, 0.0)
+    centre = ((n // 2) * n + n // 2) * len(lat.basis)
+    out = []
+    for s in range(len(lat.primitive_basis)):
+        i = centre + lat.sublattice.index(s)
+        x = pos[i] - np.delete(pos, i, axis=0)
+        r = np.hypot(x[:, 0], x[:, 1])
+        x, r = x[r < h], r[r < h]
+        w, w1, w2 = (kernels.weight(kernel, r, h, k) for k in range(3))
+        sfun = w2 - w1 / r
+        theta = np.arctan2(x[:, 1], x[:, 0])
+        rho = kernels.weight(kernel, 0.0, h) + w.sum()
+        grad = (w1[:, None] * x / r[:, None]).sum(axis=0)
+        out += [rho, *grad, (sfun * np.cos(2 * theta)).sum(), (sfun * np.sin(2 * theta)).sum()]
+    return np.array(out)
+
+
+def strained_energy(lattice, kernel, h, coefficients, strain):
+    """Energy per area of the strained lattice, the sublattice shift relaxed."""
+    lat = lattices.lattice(lattice)
+    ref = site_residuals(lattice, kernel, h, (0, 0, 0), np.zeros(2))
+    wts = np.tile(lattice_dynamics.weights(*coefficients), len(lat.primitive_basis))
+
+    def res(v):
+        return wts * (site_residuals(lattice, kernel, h, strain, v) - ref)
+
+    if len(lat.primitive_basis) > 1:
+        v = least_squares(res, np.zeros(2), xtol=1e-15, ftol=1e-15, gtol=1e-15).x
+    else:
+        v = np.zeros(2)
+    area = abs(np.linalg.det(lat.primitive_vectors))
+    return 0.5 * np.sum(res(v) ** 2) / area
+
+
+@pytest.mark.parametrize("lattice", lattices.LATTICES)
+@pytest.mark.parametrize("potential", ["rho_grad", "rho_curv", "rho_grad_curv"])
+def test_elastic_constants_equal_strained_lattice_energies(lattice, potential):
+    h, eps, co = 2.7, 1e-4, POTENTIALS[potential]
+    c = elastic.elastic_constants(lattice, "smooth", h, co)
+    def second_derivative(direction):  # (E(ε) + E(−ε)) / ε², the cubic term cancelled
+        d = np.array(direction, dtype=float)
+        return sum(strained_energy(lattice, "smooth", h, co, sign * eps * d)
+                   for sign in (1, -1)) / eps**2
+
+    assert c["C11"] == pytest.approx(second_derivative((1, 0, 0)), rel=1e-5)
+    assert c["C44"] == pytest.approx(second_derivative((0, 0, 1)), rel=1e-5, abs=1e-9)
+    assert 2 * (c["C11"] + c["C12"]) == pytest.approx(second_derivative((1, 1, 0)), rel=1e-5)
