@@ -8,6 +8,7 @@ configfile: "config/config.yaml"
 include: "workflow/rules/common.smk"
 include: "workflow/rules/lattice_sums.smk"
 include: "workflow/rules/md.smk"
+include: "workflow/rules/lattice_dynamics.smk"
 include: "workflow/rules/validation.smk"
 
 

@@ -46,3 +46,15 @@ melting:
     scenes: [fig4, fig5, fig5_long]
     seeds: [1, 2, 3, 4, 5]
     cells: [[4, 3], [8, 6]]       # the smallest box > 2h, and one twice as wide and tall
+
+# Lattice dynamics and elastic theory (Section IV): no simulation needed.
+lattice_dynamics:
+  kernel: lucy
+  lattices: [square, triangular, hexagonal]
+  h: {min: 2.0, max: 5.0, count: 31}
+  dispersion_h: 3.0         # h of the phonon dispersion figure (fig6)
+  points_per_segment: 40    # k points per segment of the high-symmetry path
+  coefficients: {rho: 1.0, grad: 1.0, curv: 1.0}   # a of each term where it is switched on
+  cells:                    # periodic cells whose zero modes are counted (odd and even sides)
+    odd: {square: [9, 9], triangular: [9, 5], hexagonal: [7, 5]}
+    even: {square: [10, 10], triangular: [10, 6], hexagonal: [8, 6]}

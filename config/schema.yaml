@@ -123,3 +123,55 @@ properties:
               minItems: 2
               maxItems: 2
             default: [[4, 3], [8, 6]]
+  lattice_dynamics:
+    description: lattice dynamics (Hessian, phonons) and elastic constants of perfect lattices
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      kernel: {type: string, enum: [lucy, smooth], default: lucy}
+      lattices:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: string, enum: [square, triangular, hexagonal]}
+        default: [square, triangular, hexagonal]
+      h:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          min: {type: number, exclusiveMinimum: 0, default: 2.0}
+          max: {type: number, exclusiveMinimum: 0, default: 5.0}
+          count: {type: integer, minimum: 1, default: 31}
+      dispersion_h: {type: number, exclusiveMinimum: 0, default: 3.0}
+      points_per_segment: {type: integer, minimum: 2, default: 40}
+      coefficients:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          rho: {type: number, exclusiveMinimum: 0, default: 1.0}
+          grad: {type: number, exclusiveMinimum: 0, default: 1.0}
+          curv: {type: number, exclusiveMinimum: 0, default: 1.0}
+      cells:
+        description: "named periodic cells, {label: {lattice: [nx, ny]}}"
+        type: object
+        minProperties: 1
+        default:
+          odd: {square: [9, 9], triangular: [9, 5], hexagonal: [7, 5]}
+          even: {square: [10, 10], triangular: [10, 6], hexagonal: [8, 6]}
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [square, triangular, hexagonal]
+          properties:
+            square: {$ref: "#/$defs/cells"}
+            triangular: {$ref: "#/$defs/cells"}
+            hexagonal: {$ref: "#/$defs/cells"}
+$defs:
+  cells:
+    type: array
+    items: {type: integer, minimum: 1}
+    minItems: 2
+    maxItems: 2

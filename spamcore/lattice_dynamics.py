@@ -163,3 +163,97 @@ def frequencies(dynamical):
     """ω = √λ of each D(k) (sorted branches; round-off negatives clipped to 0)."""
     ev = np.linalg.eigvalsh(dynamical)
     return np.sqrt(np.clip(ev, 0.0, None))
+
+
+POTENTIALS = ("rho", "rho_grad", "rho_curv", "rho_grad_curv")
+
+
+def potential_coefficients(label, a_rho=1.0, a_grad=1.0, a_curv=1.0):
+    """(a_ρ, a_∇, a_c) of a potential label: the terms named in it switched on."""
+    if label not in POTENTIALS:
+        raise ValueError(f"potential must be one of {list(POTENTIALS)}, got {label!r}")
+    return (a_rho, a_grad if "grad" in label else 0.0, a_curv if "curv" in label else 0.0)
+
+
+def zero_modes(lattice, cells, kernel, h, coefficients, mass=1.0):
+    """(zero modes, smallest nonzero eigenvalue) of the Hessian of a periodic box of cells."""
+    k = allowed_wavevectors(lattice, cells)
+    ev = np.linalg.eigvalsh(dynamical_matrices(lattice, k, kernel, h, coefficients, mass))
+    return mode_count(ev.ravel() * mass)
+
+
+def low_k_exponents(lattice, kernel, h, coefficients, mass=1.0, fractions=(0.01, 0.02)):
+    """Exponent p of ω ∝ k^p of the two acoustic branches, from Γ towards the first
+    symmetry point (p = 1: sound; p = 2: soft; NaN: a zero branch)."""
+    pts = symmetry_points(lattice)
+    first = pts[SYMMETRY_POINTS[lattice][1]]
+    k = np.array(fractions)[:, None] * first
+    omega = frequencies(dynamical_matrices(lattice, k, kernel, h, coefficients, mass))[:, :2]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        p = np.log(omega[1] / omega[0]) / np.log(fractions[1] / fractions[0])
+    scale = frequencies(dynamical_matrices(lattice, [first], kernel, h, coefficients, mass))
+    return np.where(omega[1] > 1e-7 * scale.max(), p, np.nan)
+
+
+def sweep(lattice_names, potentials, h_values, cells, kernel, dispersion_h,
+          points_per_segment=40, coefficients=(1.0, 1.0, 1.0), mass=1.0):
+    """Dataset: zero_modes, min_nonzero_eigenvalue over (lattice, potential, h, cell);
+    frequency over (lattice, potential, k, branch) at dispersion_h; low_k_exponent.
+
+    cells: {cell label: {lattice: [nx, ny]}} (e.g. odd and even cell counts).
+    """
+    import xarray as xr
+
+    h_values = np.asarray(h_values, dtype=np.float64)
+    labels = list(cells)
+    shape = (len(lattice_names), len(potentials), len(h_values), len(labels))
+    zero, lowest = np.zeros(shape, dtype=np.int64), np.zeros(shape)
+    paths = {lat: symmetry_path(lat, points_per_segment) for lat in lattice_names}
+    nk = max(len(p[0]) for p in paths.values())
+    freq = np.full((len(lattice_names), len(potentials), nk, 4), np.nan)
+    kdist = np.full((len(lattice_names), nk), np.nan)
+    expo = np.full((len(lattice_names), len(potentials), 2), np.nan)
+    for a, lat in enumerate(lattice_names):
+        kvec, coord, _ = paths[lat]
+        kdist[a, :len(coord)] = coord
+        for b, pot in enumerate(potentials):
+            co = potential_coefficients(pot, *coefficients)
+            for c, h in enumerate(h_values):
+                for d, label in enumerate(labels):
+                    zero[a, b, c, d], lowest[a, b, c, d] = zero_modes(
+                        lat, cells[label][lat], kernel, h, co, mass)
+            om = frequencies(dynamical_matrices(lat, kvec, kernel, dispersion_h, co, mass))
+            freq[a, b, :len(kvec), :om.shape[1]] = om
+            expo[a, b] = low_k_exponents(lat, kernel, dispersion_h, co, mass)
+    ds = xr.Dataset(
+        {"zero_modes": (("lattice", "potential", "h", "cell"), zero),
+         "min_nonzero_eigenvalue": (("lattice", "potential", "h", "cell"), lowest),
+         "frequency": (("lattice", "potential", "k", "branch"), freq),
+         "k_distance": (("lattice", "k"), kdist),
+         "low_k_exponent": (("lattice", "potential", "acoustic_branch"), expo)},
+        coords={"lattice": list(lattice_names), "potential": list(potentials), "h": h_values,
+                "cell": labels, "k": np.arange(nk), "branch": np.arange(4),
+                "acoustic_branch": [0, 1]},
+    )
+    attrs = {
+        "zero_modes": ("Hessian eigenvalues |λ| <= 1e-9 λ_max of the periodic cell "
+                       "(translations included)", "1"),
+        "min_nonzero_eigenvalue": ("smallest nonzero Hessian eigenvalue", "E l-2"),
+        "frequency": ("phonon frequency along the high-symmetry path (NaN: no branch)",
+                      "t-1"),
+        "k_distance": ("distance along the high-symmetry path", "l-1"),
+        "low_k_exponent": ("p of omega ~ k^p of the acoustic branches near Gamma "
+                           "(1 sound, 2 soft, NaN zero)", "1"),
+    }
+    for name, (long_name, units) in attrs.items():
+        ds[name].attrs.update(long_name=long_name, units=units)
+    ds["h"].attrs.update(long_name="range of the weight function", units="l")
+    for label in labels:
+        for lat in lattice_names:
+            nx, ny = cells[label][lat]
+            ds.attrs[f"cells_{label}_{lat}"] = f"{nx}x{ny} rectangular cells"
+    for lat in lattice_names:
+        ds.attrs[f"path_{lat}"] = "; ".join(f"{n} {x:.6g}" for n, x in paths[lat][2])
+    ds.attrs.update(kernel=kernel, dispersion_h=float(dispersion_h), a_rho=coefficients[0],
+                    a_grad=coefficients[1], a_curv=coefficients[2])
+    return ds

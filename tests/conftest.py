@@ -26,6 +26,16 @@ TINY_CONFIG = {
         "fig5": {**TINY_SCENE, "coefficients": {"rho": 1.0, "grad": 1.0}},
         "fig5_long": {**TINY_SCENE, "coefficients": {"rho": 1.0, "grad": 1.0}, "steps": 800},
     },
+    "lattice_dynamics": {
+        "kernel": "lucy",
+        "lattices": ["square", "triangular", "hexagonal"],
+        "h": {"min": 2.5, "max": 3.5, "count": 3},
+        "dispersion_h": 3.0,
+        "points_per_segment": 8,
+        "coefficients": {"rho": 1.0, "grad": 1.0, "curv": 1.0},
+        "cells": {"odd": {"square": [5, 5], "triangular": [5, 3], "hexagonal": [3, 3]},
+                  "even": {"square": [6, 6], "triangular": [6, 4], "hexagonal": [4, 4]}},
+    },
     "melting": {
         "threshold": 1.0,
         "report_thresholds": [0.1, 0.5, 1.0],

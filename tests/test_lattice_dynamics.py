@@ -2,7 +2,6 @@
 
 import numpy as np
 import pytest
-from scipy.optimize import least_squares
 
 from spamcore import dynamics, elastic, kernels, lattice_dynamics, lattice_sums, lattices, system
 
@@ -85,48 +84,6 @@ def test_c44_vanishes_without_the_curvature_term(lattice, potential):
     assert abs(c["C44"]) < 1e-12 * c["C11"]
 
 
-def site_residuals(lattice, kernel, h, strain, shift):
-    """ξ of the basis sites of an open patch, strained homogeneously, sublattice 1 shifted."""
-    lat = lattices.lattice(lattice)
-    n = 2 * int(np.ceil(1.5 * h / min(lat.cell))) + 3
-    pos, _ = lattices.positions(lattice, n, n)
-    sub = lattices.sublattices(lattice, n, n)
-    exx, eyy, exy = strain
-    deform = np.array([[1 + exx, exy / 2], [exy / 2, 1 + eyy]])
-    pos = pos @ deform.T + np.where(sub[:, None] == 1, shift, 0.0)
-    centre = ((n // 2) * n + n // 2) * len(lat.basis)
-    out = []
-    for s in range(len(lat.primitive_basis)):
-        i = centre + lat.sublattice.index(s)
-        x = pos[i] - np.delete(pos, i, axis=0)
-        r = np.hypot(x[:, 0], x[:, 1])
-        x, r = x[r < h], r[r < h]
-        w, w1, w2 = (kernels.weight(kernel, r, h, k) for k in range(3))
-        sfun = w2 - w1 / r
-        theta = np.arctan2(x[:, 1], x[:, 0])
-        rho = kernels.weight(kernel, 0.0, h) + w.sum()
-        grad = (w1[:, None] * x / r[:, None]).sum(axis=0)
-        out += [rho, *grad, (sfun * np.cos(2 * theta)).sum(), (sfun * np.sin(2 * theta)).sum()]
-    return np.array(out)
-
-
-def strained_energy(lattice, kernel, h, coefficients, strain):
-    """Energy per area of the strained lattice, the sublattice shift relaxed."""
-    lat = lattices.lattice(lattice)
-    ref = site_residuals(lattice, kernel, h, (0, 0, 0), np.zeros(2))
-    wts = np.tile(lattice_dynamics.weights(*coefficients), len(lat.primitive_basis))
-
-    def res(v):
-        return wts * (site_residuals(lattice, kernel, h, strain, v) - ref)
-
-    if len(lat.primitive_basis) > 1:
-        v = least_squares(res, np.zeros(2), xtol=1e-15, ftol=1e-15, gtol=1e-15).x
-    else:
-        v = np.zeros(2)
-    area = abs(np.linalg.det(lat.primitive_vectors))
-    return 0.5 * np.sum(res(v) ** 2) / area
-
-
 @pytest.mark.parametrize("lattice", lattices.LATTICES)
 @pytest.mark.parametrize("potential", ["rho_grad", "rho_curv", "rho_grad_curv"])
 def test_elastic_constants_equal_strained_lattice_energies(lattice, potential):
@@ -134,7 +91,7 @@ def test_elastic_constants_equal_strained_lattice_energies(lattice, potential):
     c = elastic.elastic_constants(lattice, "smooth", h, co)
     def second_derivative(direction):  # (E(ε) + E(−ε)) / ε², the cubic term cancelled
         d = np.array(direction, dtype=float)
-        return sum(strained_energy(lattice, "smooth", h, co, sign * eps * d)
+        return sum(elastic.strained_energy(lattice, "smooth", h, co, sign * eps * d)
                    for sign in (1, -1)) / eps**2
 
     assert c["C11"] == pytest.approx(second_derivative((1, 0, 0)), rel=1e-5)

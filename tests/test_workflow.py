@@ -93,7 +93,7 @@ def test_restyling_a_figure_recomputes_no_data(workdir):
     snakemake(workdir)
     plotting = workdir / "spamcore" / "plotting.py"
     plotting.write_text(plotting.read_text() + "\n# restyled\n")
-    assert _jobs(snakemake(workdir, "--dry-run").stdout) == ["plot_lattice_sums",
+    assert _jobs(snakemake(workdir, "--dry-run").stdout) == ["plot_lattice_sums", "plot_phonons",
                                                           "plot_trajectories"]
 
 
@@ -175,6 +175,25 @@ def test_md_reports_and_melting_table(tiny_run):
                                                   "threshold": 3}
     assert "| fig4 | 4x3 | 48 |" in (tiny_run / "results/reports/melting_times.md").read_text()
     assert "| fig4_trajectories |" in (tiny_run / "results/reports/validation.md").read_text()
+
+
+def test_lattice_dynamics_outputs(tiny_run):
+    with xr.open_dataset(tiny_run / "results/data/lattice_dynamics.nc") as ld:
+        assert ld.zero_modes.dims == ("lattice", "potential", "h", "cell")
+        assert list(ld.potential.values) == ["rho", "rho_grad", "rho_curv", "rho_grad_curv"]
+        assert ld.frequency.dims == ("lattice", "potential", "k", "branch")
+        assert ld.min_nonzero_eigenvalue.attrs["units"]
+        assert int(ld.zero_modes.sel(lattice="square", potential="rho_grad", h=3.0,
+                                     cell="odd")) == 2
+    with xr.open_dataset(tiny_run / "results/data/elastic.nc") as el:
+        for name in ("C11", "C12", "C44"):
+            assert el[name].dims == ("lattice", "potential", "h")
+            assert el[name].attrs["units"] and el[name].attrs["long_name"]
+    assert (tiny_run / "results/figures/fig6_phonons.png").stat().st_size > 10_000
+    report = json.loads((tiny_run / "results/reports/fig6_phonons.json").read_text())
+    ids = {c["id"] for c in report["claims"]}
+    assert {"density_zero_modes", "gradient_no_shear_strength",
+            "curvature_vanishes_on_lattices", "curvature_stabilises_hexagonal"} <= ids
 
 
 def test_browsable_report(tiny_run):

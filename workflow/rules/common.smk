@@ -140,7 +140,9 @@ def all_outputs():
     """Every figure, dataset and report of the study."""
     return (
         expand(
-            "results/figures/{figure}.{ext}", figure=LATTICE_FIGURES, ext=["png", "pdf"]
+            "results/figures/{figure}.{ext}",
+            figure=LATTICE_FIGURES + ["fig6_phonons"],
+            ext=["png", "pdf"],
         )
         + expand(
             "results/figures/{scene}_trajectories.{ext}",
@@ -157,4 +159,5 @@ def report_paths():
     """Every validation report (JSON) gathered into validation.md."""
     md = MD_FIGURES if REPLICAS["scenes"] else []
     energy = ["energy_conservation"] if SCENES else []
-    return expand("results/reports/{figure}.json", figure=LATTICE_FIGURES + md + energy)
+    figures = LATTICE_FIGURES + md + energy + ["fig6_phonons"]
+    return expand("results/reports/{figure}.json", figure=figures)
