@@ -9,6 +9,7 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/lattice_sums.smk"
 include: "workflow/rules/md.smk"
 include: "workflow/rules/lattice_dynamics.smk"
+include: "workflow/rules/stability.smk"
 include: "workflow/rules/validation.smk"
 
 

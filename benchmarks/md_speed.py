@@ -1,5 +1,8 @@
 """Speed of the MD core against N: force evaluation, RK4 step, neighbour search.
 
+Potential terms: a_ρ alone, a_ρ + a_∇ (the paper's Fig. 5) and a_ρ + a_∇ + a_c (curvature);
+the curvature column's ratio to a_ρ + a_∇ is the cost of the curvature term.
+
 Run:  python benchmarks/md_speed.py [--quick]
 Writes results/benchmarks/md_speed.csv and md_speed.md and prints the table.  Single thread
 (the kernels are serial numba); the fig4 scene (perturbed honeycomb, Lucy, h = 3) from its
@@ -23,7 +26,7 @@ H, SKIN, DT = 3.0, 0.3, 0.05
 OUT = Path("results/benchmarks")
 
 
-def best_time(fn, min_seconds=1.0, repeats=7):
+def best_time(fn, min_seconds=1.0, repeats=15):
     """Best over `repeats` of the mean time of fn() over enough calls to last min_seconds."""
     fn()
     calls = 1
@@ -43,10 +46,14 @@ def best_time(fn, min_seconds=1.0, repeats=7):
     return best
 
 
-def setup(cells, a_grad):
+TERMS = {"rho": (0.0, 0.0), "rho_grad": (1.0, 0.0), "rho_grad_curv": (1.0, 1.0)}
+
+
+def setup(cells, terms):
     s = system.perturbed_lattice("hexagonal", cells, 0.02, 1)
     rho0 = dynamics.stress_free_rho0(s, "lucy", H)
-    pot = dynamics.DensityPotential("lucy", H, 1.0, a_grad, rho0)
+    a_grad, a_curv = TERMS[terms]
+    pot = dynamics.DensityPotential("lucy", H, 1.0, a_grad, rho0, a_curv)
     ii, jj = neighbours.pair_list(s.positions, s.box, H + SKIN)
     return s, pot, ii, jj
 
@@ -78,18 +85,18 @@ def kdtree_pairs(pos, box, cutoff):
 
 
 def main(quick=False):
-    s, pot, ii, jj = setup(CELLS[0], 1.0)  # warm up: JIT caches and CPU clocks
+    s, pot, ii, jj = setup(CELLS[0], "rho_grad")  # warm up: JIT caches and CPU clocks
     rk4_step_time(s, pot, ii, jj)
     rows = []
     for cells in CELLS[:4] if quick else CELLS:
-        for a_grad in (0.0, 1.0):
-            s, pot, ii, jj = setup(cells, a_grad)
+        for terms in TERMS:
+            s, pot, ii, jj = setup(cells, terms)
             n = len(s.masses)
-            row = {"n_particles": n, "cells": f"{cells[0]}x{cells[1]}", "a_grad": a_grad,
+            row = {"n_particles": n, "cells": f"{cells[0]}x{cells[1]}", "potential": terms,
                    "pairs_per_particle": len(ii) / n,
                    "us_per_particle_force_eval": 1e6 * force_time(s, pot, ii, jj) / n,
                    "us_per_particle_rk4_step": 1e6 * rk4_step_time(s, pot, ii, jj) / n}
-            if a_grad == 0.0:
+            if terms == "rho":
                 row["us_per_particle_cell_list"] = 1e6 * best_time(
                     lambda s=s: neighbours.pair_list(s.positions, s.box, H + SKIN)) / n
                 row["us_per_particle_ckdtree"] = 1e6 * best_time(
@@ -108,14 +115,18 @@ def write(rows):
         writer.writerows(rows)
     machine = f"{platform.processor() or platform.machine()}, {platform.python_version()}"
     lines = [f"# MD speed (single thread; {machine})", "",
-             "| N | a_grad | pairs/particle | force eval µs/particle | RK4 step µs/particle "
+             "| N | potential | pairs/particle | force eval µs/particle | RK4 step µs/particle "
              "| cell list µs/particle | cKDTree µs/particle |", "|---|---|---|---|---|---|---|"]
     for r in rows:
         nl = (f"{r['us_per_particle_cell_list']:.3f} | {r['us_per_particle_ckdtree']:.3f}"
               if "us_per_particle_cell_list" in r else "– | –")
-        lines.append(f"| {r['n_particles']} | {r['a_grad']:g} | {r['pairs_per_particle']:.1f} | "
+        lines.append(f"| {r['n_particles']} | {r['potential']} | {r['pairs_per_particle']:.1f} | "
                      f"{r['us_per_particle_force_eval']:.3f} | "
                      f"{r['us_per_particle_rk4_step']:.3f} | {nl} |")
+    ratios = [f"{b['us_per_particle_force_eval'] / a['us_per_particle_force_eval']:.2f}"
+              for a, b in zip(rows[1::3], rows[2::3], strict=True)]
+    lines += ["", "Curvature cost, force eval (rho_grad_curv / rho_grad) at each N: "
+              + ", ".join(ratios)]
     (OUT / "md_speed.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 

@@ -38,6 +38,43 @@ scenes:
     steps: 500000
     stride: 500
 
+  # Fig. 8: the three lattices under Phi_rho + Phi_curv (a_curv = 1, the smooth weight function,
+  # whose third derivative is continuous), as long as fig5_long, next to the same runs without
+  # the curvature term.
+  # With the curvature term the energy error at dt = 0.05 passes 1e-3 within the run (2.6e-3
+  # for the honeycomb), which gives no verdict; dt = 0.025 (RK4 error ~ dt^5) keeps it below.
+  fig8_square: &fig8
+    <<: *fig4
+    lattice: square
+    cells: [7, 7]         # 49 particles, box 7 x 7
+    kernel: smooth
+    coefficients: {rho: 1.0, grad: 0.0, curv: 1.0}
+    dt: 0.025
+    steps: 1000000        # t = 25000, as fig5_long
+    stride: 1000
+  fig8_square_nocurv: &fig8_nocurv
+    <<: *fig8
+    coefficients: {rho: 1.0, grad: 0.0, curv: 0.0}
+    dt: 0.05
+    steps: 500000
+    stride: 500
+  fig8_triangular:
+    <<: *fig8
+    lattice: triangular
+    cells: [6, 4]         # 48 particles, box 6.45 x 7.44
+  fig8_triangular_nocurv:
+    <<: *fig8_nocurv
+    lattice: triangular
+    cells: [6, 4]
+  fig8_hexagonal:
+    <<: *fig8
+    lattice: hexagonal
+    cells: [4, 3]         # 48 particles, as fig4
+  fig8_hexagonal_nocurv:
+    <<: *fig8_nocurv
+    lattice: hexagonal
+    cells: [4, 3]
+
 # Melting: the criterion and the replica runs behind the melting-time table.
 melting:
   threshold: 1.0                  # melted when rms_bond_change >= threshold x bond length b
@@ -58,3 +95,53 @@ lattice_dynamics:
   cells:                    # periodic cells whose zero modes are counted (odd and even sides)
     odd: {square: [9, 9], triangular: [9, 5], hexagonal: [7, 5]}
     even: {square: [10, 10], triangular: [10, 6], hexagonal: [8, 6]}
+
+# The stability map (fig7): lattice dynamics and elastic verdicts over lattice x potential x
+# a_curv x h x cell, confirmed by MD at one h (5 seeds, both cells).
+stability_map:
+  a_curv: [0.1, 0.3, 1.0, 3.0, 10.0]
+  h: {min: 2.0, max: 5.0, count: 13}
+  cells:                     # one odd and one even cell per lattice, also the MD boxes
+    odd: {square: [7, 7], triangular: [7, 5], hexagonal: [5, 3]}
+    even: {square: [8, 8], triangular: [6, 4], hexagonal: [4, 4]}
+  md:
+    h: 3.0
+    seeds: [1, 2, 3, 4, 5]
+    a_curv: [0.1, 1.0, 10.0]      # MD confirms at these a_curv (a subset of the map's)
+    scene:                        # every other key of the MD runs
+      lattice: hexagonal          # replaced per map point
+      cells: [4, 3]               # replaced per map point
+      kernel: smooth
+      h: 3.0
+      mass: 1.0
+      coefficients: {rho: 1.0, grad: 1.0, curv: 1.0}   # a_rho, a_grad; curv per map point
+      rho0: null
+      integrator: rk4
+      dt: 0.05
+      steps: 40000
+      stride: 500
+      seed: 1                     # replaced per map point
+      displacement_rms: 0.02
+      skin: 0.3
+
+# Energy conservation with the curvature term (fig9): Lucy's function against the smooth one.
+energy_conservation:
+  kernels: [lucy, smooth]
+  dts: [0.0125, 0.025, 0.05, 0.1]
+  duration: 200.0         # simulated time of each run (4000 steps at dt = 0.05)
+  jump_duration: 100.0    # every step saved over this time, to find the jumps at r = h
+  scene:
+    lattice: hexagonal
+    cells: [4, 3]
+    kernel: smooth        # replaced by each of `kernels`
+    h: 3.0
+    mass: 1.0
+    coefficients: {rho: 1.0, grad: 1.0, curv: 1.0}
+    rho0: null
+    integrator: rk4
+    dt: 0.05
+    steps: 4000           # not used: the runs last `duration`
+    stride: 100
+    seed: 1
+    displacement_rms: 0.02
+    skin: 0.3

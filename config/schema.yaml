@@ -43,46 +43,7 @@ properties:
     minProperties: 1
     additionalProperties: false
     patternProperties:
-      "^[A-Za-z0-9_-]+$":
-        type: object
-        additionalProperties: false
-        required: [lattice, cells, kernel, h, mass, coefficients, integrator, dt, steps, stride,
-                   seed, displacement_rms, skin]
-        properties:
-          lattice: {type: string, enum: [square, triangular, hexagonal]}
-          cells:
-            description: rectangular cells nx, ny (the box must exceed 2h both ways)
-            type: array
-            items: {type: integer, minimum: 1}
-            minItems: 2
-            maxItems: 2
-          kernel: {type: string, enum: [lucy, smooth]}
-          h: {type: number, exclusiveMinimum: 0, description: range of the weight function}
-          mass: {type: number, exclusiveMinimum: 0}
-          coefficients:
-            description: coefficients of the potential terms
-            type: object
-            additionalProperties: false
-            required: [rho, grad]
-            properties:
-              rho: {type: number, minimum: 0, description: a_rho of 1/2 (rho - rho0)^2}
-              grad: {type: number, minimum: 0, description: a_grad of 1/2 |grad rho|^2}
-              curv:
-                type: number
-                minimum: 0
-                default: 0
-                description: a_curv of 1/2 (rho_xx - rho_yy)^2 + 2 rho_xy^2
-          rho0:
-            description: target density; null for the perfect lattice's site density
-            type: [number, "null"]
-            exclusiveMinimum: 0
-          integrator: {type: string, enum: [rk4, verlet]}
-          dt: {type: number, exclusiveMinimum: 0, description: time step}
-          steps: {type: integer, minimum: 1, description: number of time steps}
-          stride: {type: integer, minimum: 1, description: steps between saved frames}
-          seed: {type: integer, minimum: 0, description: seed of the initial displacements}
-          displacement_rms: {type: number, minimum: 0, description: rms initial displacement}
-          skin: {type: number, minimum: 0, description: Verlet skin of the pair list}
+      "^[A-Za-z0-9_-]+$": {$ref: "#/$defs/scene"}
   melting:
     description: the melting criterion and the replica runs of the melting-time table
     type: object
@@ -123,6 +84,73 @@ properties:
               minItems: 2
               maxItems: 2
             default: [[4, 3], [8, 6]]
+  stability_map:
+    description: stability verdicts of lattice dynamics, elastic theory and MD side by side
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      a_curv:
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0}
+        default: [0.1, 0.3, 1.0, 3.0, 10.0]
+      h:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          min: {type: number, exclusiveMinimum: 0, default: 2.0}
+          max: {type: number, exclusiveMinimum: 0, default: 5.0}
+          count: {type: integer, minimum: 1, default: 13}
+      cells:
+        type: object
+        minProperties: 1
+        default:
+          odd: {square: [7, 7], triangular: [7, 5], hexagonal: [5, 3]}
+          even: {square: [8, 8], triangular: [6, 4], hexagonal: [4, 4]}
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [square, triangular, hexagonal]
+          properties:
+            square: {$ref: "#/$defs/cells"}
+            triangular: {$ref: "#/$defs/cells"}
+            hexagonal: {$ref: "#/$defs/cells"}
+      md:
+        description: MD confirmation of the map at one h (omit for no MD verdicts)
+        type: object
+        additionalProperties: false
+        required: [h, seeds, a_curv, scene]
+        properties:
+          h: {type: number, exclusiveMinimum: 0}
+          seeds:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: integer, minimum: 0}
+          a_curv:
+            type: array
+            items: {type: number, exclusiveMinimum: 0}
+          scene: {$ref: "#/$defs/scene"}
+  energy_conservation:
+    description: energy error with the curvature term, Lucy's function against the smooth one
+    type: object
+    additionalProperties: false
+    required: [kernels, dts, duration, jump_duration, scene]
+    properties:
+      kernels:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: string, enum: [lucy, smooth]}
+      dts:
+        type: array
+        minItems: 2
+        items: {type: number, exclusiveMinimum: 0}
+      duration: {type: number, exclusiveMinimum: 0}
+      jump_duration: {type: number, exclusiveMinimum: 0}
+      scene: {$ref: "#/$defs/scene"}
   lattice_dynamics:
     description: lattice dynamics (Hessian, phonons) and elastic constants of perfect lattices
     type: object
@@ -170,6 +198,46 @@ properties:
             triangular: {$ref: "#/$defs/cells"}
             hexagonal: {$ref: "#/$defs/cells"}
 $defs:
+  scene:
+    type: object
+    additionalProperties: false
+    required: [lattice, cells, kernel, h, mass, coefficients, integrator, dt, steps, stride,
+               seed, displacement_rms, skin]
+    properties:
+      lattice: {type: string, enum: [square, triangular, hexagonal]}
+      cells:
+        description: rectangular cells nx, ny (the box must exceed 2h both ways)
+        type: array
+        items: {type: integer, minimum: 1}
+        minItems: 2
+        maxItems: 2
+      kernel: {type: string, enum: [lucy, smooth]}
+      h: {type: number, exclusiveMinimum: 0, description: range of the weight function}
+      mass: {type: number, exclusiveMinimum: 0}
+      coefficients:
+        description: coefficients of the potential terms
+        type: object
+        additionalProperties: false
+        required: [rho, grad]
+        properties:
+          rho: {type: number, minimum: 0, description: a_rho of 1/2 (rho - rho0)^2}
+          grad: {type: number, minimum: 0, description: a_grad of 1/2 |grad rho|^2}
+          curv:
+            type: number
+            minimum: 0
+            default: 0
+            description: a_curv of 1/2 (rho_xx - rho_yy)^2 + 2 rho_xy^2
+      rho0:
+        description: target density; null for the perfect lattice's site density
+        type: [number, "null"]
+        exclusiveMinimum: 0
+      integrator: {type: string, enum: [rk4, verlet]}
+      dt: {type: number, exclusiveMinimum: 0, description: time step}
+      steps: {type: integer, minimum: 1, description: number of time steps}
+      stride: {type: integer, minimum: 1, description: steps between saved frames}
+      seed: {type: integer, minimum: 0, description: seed of the initial displacements}
+      displacement_rms: {type: number, minimum: 0, description: rms initial displacement}
+      skin: {type: number, minimum: 0, description: Verlet skin of the pair list}
   cells:
     type: array
     items: {type: integer, minimum: 1}

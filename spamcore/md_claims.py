@@ -162,3 +162,50 @@ FIGURES = {
     "fig5_trajectories": fig5_trajectories,
     "fig5_long_trajectories": fig5_long_trajectories,
 }
+
+
+VERDICT_ENERGY_LIMIT = 1e-3  # a run with a larger energy error gives no verdict on the physics
+
+
+def error_until(ds, t):
+    """Largest |ΔE/E0| up to time t (the whole run when t is NaN): the error that bears on a
+    verdict reached at t."""
+    err = np.abs(ds.energy_error)
+    return float(err.max() if np.isnan(t) else err.sel(time=slice(None, t)).max())
+
+
+def fig8_curvature_md(scenes, melting, threshold,
+                      lattices=("square", "triangular", "hexagonal")):
+    """Fig. 8: with Φ_∇∇ρ each lattice survives the fig5_long run length; without, it melts.
+
+    Single runs (seed 1); `melting` is not used (the replica table covers Figs 4–5).
+    """
+    claims = []
+    for lat in lattices:
+        with_c, without = scenes.get(f"fig8_{lat}"), scenes.get(f"fig8_{lat}_nocurv")
+        claim = (f"The curvature potential stabilises the {lat} lattice: with Φ_ρ + Φ_∇∇ρ it "
+                 "does not melt in a run as long as fig5_long; without Φ_∇∇ρ it does")
+        expected = "curvature run never melts; the run without it melts"
+        tolerance = (f"melting criterion rms_bond_change ≥ {threshold:g} b; |ΔE/E0| ≤ 1e-3 up "
+                     "to the verdict (the melting time, or the end of the run)")
+        if with_c is None or without is None:
+            claims.append(not_evaluated(f"curvature_md_{lat}", claim, expected, tolerance,
+                                        f"needs scenes fig8_{lat} and fig8_{lat}_nocurv"))
+            continue
+        runs = (("with curvature", with_c), ("without", without))
+        times = {name: float(ds.melting_time.sel(threshold=threshold, method="nearest"))
+                 for name, ds in runs}
+        errors = {name: error_until(ds, times[name]) for name, ds in runs}
+        measured = {**{f"t_melt {k}": ("never" if np.isnan(v) else v) for k, v in times.items()},
+                    **{f"|ΔE/E0| to verdict, {k}": v for k, v in errors.items()},
+                    "steps": int(with_c.attrs["steps_done"])}
+        if max(errors.values()) > VERDICT_ENERGY_LIMIT:
+            claims.append(Claim(f"curvature_md_{lat}", claim, expected, measured, tolerance,
+                                None, {"why": "energy error above 1e-3: integrator failure"}))
+            continue
+        ok = np.isnan(times["with curvature"]) and not np.isnan(times["without"])
+        claims.append(Claim(f"curvature_md_{lat}", claim, expected, measured, tolerance, ok))
+    return claims
+
+
+FIGURES["fig8_curvature_md"] = fig8_curvature_md

@@ -157,6 +157,100 @@ def fig6_phonons(ds, potentials=("rho", "rho_grad", "rho_curv")):
     return fig
 
 
+def fig8_curvature_md(scenes, threshold, lattices=("square", "triangular", "hexagonal")):
+    """Melting measure and energy error against time of fig8_<lattice> (with Φ_∇∇ρ) and
+    fig8_<lattice>_nocurv (without), one column per lattice."""
+    with plt.rc_context(STYLE):
+        fig, axes = plt.subplots(2, len(lattices), figsize=(7.0, 4.4), sharex=True,
+                                 sharey="row", squeeze=False, layout="constrained")
+    for col, lat in enumerate(lattices):
+        for name, style, label in ((f"fig8_{lat}", "-", "with curvature"),
+                                   (f"fig8_{lat}_nocurv", "--", "without")):
+            ds = scenes[name]
+            b = ds.attrs["nearest_neighbour_distance"]
+            axes[0, col].plot(ds.time, ds.rms_bond_change / b, style, label=label)
+            axes[1, col].semilogy(ds.time[1:], np.abs(ds.energy_error[1:]), style)
+        axes[0, col].axhline(threshold, color="k", linestyle=":", linewidth=0.8)
+        axes[0, col].set_title(f"{lat} ({scenes[f'fig8_{lat}'].attrs['kernel']}, "
+                               f"h = {scenes[f'fig8_{lat}'].attrs['h']:g})", fontsize=9)
+        axes[1, col].set_xlabel("time  [reduced units]")
+    axes[0, 0].set_ylabel(r"rms bond change $\delta b / b$")
+    axes[1, 0].set_ylabel(r"$|E - E_0| / |E_0|$")
+    axes[0, 0].legend(frameon=False, loc="best")
+    return fig
+
+
+VERDICT_COLOURS = {-2: "white", -1: "0.6", 0: "tab:red", 1: "orange", 2: "tab:green"}
+
+
+def fig7_stability_map(ds):
+    """Verdicts side by side: lattice dynamics (odd and even cell) and elastic theory over h,
+    MD at one h — one row per lattice × potential × a_c."""
+    from matplotlib.colors import BoundaryNorm, ListedColormap
+    from matplotlib.patches import Patch
+
+    codes = sorted(VERDICT_COLOURS)
+    cmap = ListedColormap([VERDICT_COLOURS[c] for c in codes])
+    norm = BoundaryNorm(np.arange(codes[0] - 0.5, codes[-1] + 1.5), cmap.N)
+    rows = [(lat, comb) for lat in ds.lattice.values for comb in ds.combination.values]
+    blocks = [(f"lattice dynamics, {c} cell", ds.ld_verdict.sel(cell=c)) for c in
+              ds.cell.values] + [("elastic (C44 > 0)", ds.elastic_verdict)]
+    with plt.rc_context(STYLE):
+        fig, axes = plt.subplots(1, len(blocks) + 1, figsize=(7.0, 0.14 * len(rows) + 1.6),
+                                 sharey=True, layout="constrained",
+                                 gridspec_kw={"width_ratios": [3] * len(blocks) + [1]})
+    h = ds.h.values
+    for ax, (title, da) in zip(axes[:-1], blocks, strict=True):
+        img = np.array([da.sel(lattice=lat, combination=comb).values for lat, comb in rows])
+        ax.imshow(img, cmap=cmap, norm=norm, aspect="auto", interpolation="nearest",
+                  extent=(h[0], h[-1], len(rows) - 0.5, -0.5))
+        ax.set_title(title, fontsize=8)
+        ax.set_xlabel("h")
+    md = np.array([ds.md_verdict.sel(lattice=lat, combination=comb).values
+                   for lat, comb in rows])
+    axes[-1].imshow(md, cmap=cmap, norm=norm, aspect="auto", interpolation="nearest")
+    axes[-1].set_xticks(range(ds.sizes["cell"]), list(ds.cell.values))
+    axes[-1].set_title(f"MD, h = {ds.attrs.get('md_h', float('nan')):g}", fontsize=8)
+    axes[0].set_yticks(range(len(rows)), [f"{lat}: {comb}" for lat, comb in rows],
+                       fontsize=6)
+    for ax in axes:
+        for k in range(1, ds.sizes["lattice"]):
+            ax.axhline(k * ds.sizes["combination"] - 0.5, color="k", linewidth=0.8)
+    from spamcore.stability import VERDICT_LABELS
+    fig.legend(handles=[Patch(color=VERDICT_COLOURS[c], label=VERDICT_LABELS[c]) for c in
+                        codes], loc="outside lower center", ncol=5, fontsize=7, frameon=False)
+    return fig
+
+
+KERNEL_COLOUR = {"lucy": "tab:red", "smooth": "tab:blue"}
+
+
+def fig9_energy_conservation(ds):
+    """Energy error with the curvature term: against time, against dt, and per step with the
+    steps on which a pair crosses r = h marked."""
+    with plt.rc_context(STYLE):
+        fig, axes = plt.subplots(1, 3, figsize=(7.0, 2.6), layout="constrained")
+    for kernel in ds.kernel.values:
+        c = KERNEL_COLOUR.get(str(kernel))
+        sel = ds.sel(kernel=kernel)
+        axes[0].semilogy(ds.time[1:], np.abs(sel.energy_error[1:]), color=c, label=str(kernel))
+        axes[1].loglog(ds.dt, sel.max_energy_error, "o-", color=c, label=str(kernel))
+        cross = sel.crossing.values
+        axes[2].semilogy(ds.step[~cross], sel.energy_step[~cross], ".", color=c, markersize=1,
+                         alpha=0.4)
+        axes[2].semilogy(ds.step[cross], sel.energy_step[cross], "^", color=c, markersize=2,
+                         label=f"{kernel}, pair crosses h")
+    axes[0].set_xlabel("time  [reduced units]")
+    axes[0].set_ylabel(r"$|E - E_0| / |E_0|$")
+    axes[0].legend(frameon=False)
+    axes[1].set_xlabel("dt")
+    axes[1].set_ylabel(r"largest $|E - E_0| / |E_0|$")
+    axes[2].set_xlabel("RK4 step")
+    axes[2].set_ylabel(r"$|E_n - E_{n-1}| / |E_0|$")
+    axes[2].legend(frameon=False, fontsize=6, markerscale=3)
+    return fig
+
+
 FIGURES = {
     "fig1_density": fig1_density,
     "fig2_einstein": fig2_einstein,

@@ -37,8 +37,8 @@ def pair_workspace(npairs):
 
 
 @njit(cache=True)
-def _pair_sums(pos, box, masses, ii, jj, kid, h, geo):
-    """ρ_i, ∇ρ_i and the curvature combinations A_i, B_i, in one pass over the pairs.
+def _pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_curv):
+    """ρ_i, ∇ρ_i and (if with_curv) the curvatures A_i, B_i, in one pass over the pairs.
 
     Stores per pair in geo what the force pass needs (columns of GEO), so that
     H v = (w′/r) v + s e (e·v).
@@ -66,8 +66,6 @@ def _pair_sums(pos, box, masses, ii, jj, kid, h, geo):
         geo[p, 2] = w1
         geo[p, 3] = t
         geo[p, 4] = s
-        geo[p, 5] = w3 - (w2 - t) * ir  # s′ = w‴ − w″/r + w′/r²
-        geo[p, 6] = ir
         mi, mj = masses[i], masses[j]
         rho[i] += mj * w
         rho[j] += mi * w
@@ -76,11 +74,14 @@ def _pair_sums(pos, box, masses, ii, jj, kid, h, geo):
         grad[i, 1] += mj * gy
         grad[j, 0] -= mi * gx
         grad[j, 1] -= mi * gy
-        a, b = s * (ex * ex - ey * ey), s * 2.0 * ex * ey  # even in x: same at both ends
-        curv[i, 0] += mj * a
-        curv[i, 1] += mj * b
-        curv[j, 0] += mi * a
-        curv[j, 1] += mi * b
+        if with_curv:
+            geo[p, 5] = w3 - s * ir  # s′ = w‴ − w″/r + w′/r²
+            geo[p, 6] = ir
+            a, b = s * (ex * ex - ey * ey), s * 2.0 * ex * ey  # even in x: same at both ends
+            curv[i, 0] += mj * a
+            curv[i, 1] += mj * b
+            curv[j, 0] += mi * a
+            curv[j, 1] += mi * b
     return rho, grad, curv
 
 
@@ -91,7 +92,7 @@ def forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, geo):
     coeffs = (a_ρ, a_∇, a_c); geo: scratch of at least (len(ii), GEO), see `pair_workspace`.
     """
     a_rho, a_grad, a_curv = coeffs[0], coeffs[1], coeffs[2]
-    rho, grad, curv = _pair_sums(pos, box, masses, ii, jj, kid, h, geo)
+    rho, grad, curv = _pair_sums(pos, box, masses, ii, jj, kid, h, geo, a_curv != 0.0)
     drho = rho - rho0
     force[:] = 0.0
     for p in range(ii.size):
@@ -127,4 +128,4 @@ def forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, geo):
 @njit(cache=True)
 def density(pos, box, masses, ii, jj, kid, h):
     """Site densities ρ_i = Σ_j m_j w(r_ij), self term included."""
-    return _pair_sums(pos, box, masses, ii, jj, kid, h, np.empty((ii.size, GEO)))[0]
+    return _pair_sums(pos, box, masses, ii, jj, kid, h, np.empty((ii.size, GEO)), False)[0]

@@ -25,6 +25,11 @@ TINY_CONFIG = {
         "fig4": TINY_SCENE,
         "fig5": {**TINY_SCENE, "coefficients": {"rho": 1.0, "grad": 1.0}},
         "fig5_long": {**TINY_SCENE, "coefficients": {"rho": 1.0, "grad": 1.0}, "steps": 800},
+        **{f"fig8_{lat}{suffix}": {**TINY_SCENE, "lattice": lat, "cells": cells,
+                                   "kernel": "smooth", "steps": 200,
+                                   "coefficients": {"rho": 1.0, "grad": 0.0, "curv": curv}}
+           for lat, cells in (("square", [7, 7]), ("triangular", [6, 4]), ("hexagonal", [4, 3]))
+           for suffix, curv in (("", 1.0), ("_nocurv", 0.0))},
     },
     "lattice_dynamics": {
         "kernel": "lucy",
@@ -35,6 +40,18 @@ TINY_CONFIG = {
         "coefficients": {"rho": 1.0, "grad": 1.0, "curv": 1.0},
         "cells": {"odd": {"square": [5, 5], "triangular": [5, 3], "hexagonal": [3, 3]},
                   "even": {"square": [6, 6], "triangular": [6, 4], "hexagonal": [4, 4]}},
+    },
+    "stability_map": {
+        "a_curv": [1.0],
+        "h": {"min": 3.0, "max": 3.0, "count": 1},
+        "cells": {"odd": {"square": [7, 7], "triangular": [7, 5], "hexagonal": [5, 3]}},
+        "md": {"h": 3.0, "seeds": [1, 2], "a_curv": [1.0],
+               "scene": {**TINY_SCENE, "kernel": "smooth", "steps": 200}},
+    },
+    "energy_conservation": {
+        "kernels": ["lucy", "smooth"], "dts": [0.05, 0.1], "duration": 10.0,
+        "jump_duration": 5.0,
+        "scene": {**TINY_SCENE, "coefficients": {"rho": 1.0, "grad": 1.0, "curv": 1.0}},
     },
     "melting": {
         "threshold": 1.0,

@@ -168,8 +168,8 @@ def test_md_reports_and_melting_table(tiny_run):
         assert report["claims"] and all(c["status"] in ("pass", "fail")
                                         for c in report["claims"])
     energy = json.loads((tiny_run / "results/reports/energy_conservation.json").read_text())
-    assert {c["id"] for c in energy["claims"]} == {"energy_fig4", "energy_fig5",
-                                                    "energy_fig5_long"}
+    assert {"energy_fig4", "energy_fig5", "energy_fig5_long", "energy_fig8_square"} <= {
+        c["id"] for c in energy["claims"]}
     with xr.open_dataset(tiny_run / "results/data/melting_times.nc") as table:
         assert dict(table.melting_time.sizes) == {"scene": 3, "cells": 1, "seed": 2,
                                                   "threshold": 3}
@@ -194,6 +194,21 @@ def test_lattice_dynamics_outputs(tiny_run):
     ids = {c["id"] for c in report["claims"]}
     assert {"density_zero_modes", "gradient_no_shear_strength",
             "curvature_vanishes_on_lattices", "curvature_stabilises_hexagonal"} <= ids
+
+
+def test_stability_map_and_curvature_md(tiny_run):
+    with xr.open_dataset(tiny_run / "results/data/stability_map.nc") as smap:
+        for name in ("ld_verdict", "elastic_verdict", "md_verdict", "zero_modes"):
+            assert smap[name].attrs["long_name"], name
+        assert smap.md_verdict.dims == ("lattice", "combination", "cell")
+        assert (smap.md_verdict.sel(combination="rho a_c=0") != -2).all()  # MD was run
+    for figure in ("fig7_stability_map", "fig8_curvature_md", "fig9_energy_conservation"):
+        assert (tiny_run / f"results/figures/{figure}.png").stat().st_size > 10_000
+        report = json.loads((tiny_run / f"results/reports/{figure}.json").read_text())
+        assert report["claims"]
+    fig8 = json.loads((tiny_run / "results/reports/fig8_curvature_md.json").read_text())
+    assert {c["id"] for c in fig8["claims"]} == {"curvature_md_square", "curvature_md_triangular",
+                                                 "curvature_md_hexagonal"}
 
 
 def test_browsable_report(tiny_run):

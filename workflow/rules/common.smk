@@ -61,6 +61,12 @@ def check_config(config):
             check_box(
                 "melting.replicas.cells", {**config["scenes"][name], "cells": cells}
             )
+    smap = config["stability_map"]
+    if "md" in smap:
+        for label, per_lattice in smap["cells"].items():
+            for lat, cells in per_lattice.items():
+                scene = {**smap["md"]["scene"], "lattice": lat, "cells": cells}
+                check_box(f"stability_map.cells.{label}.{lat}", scene)
 
 
 def check_scene(key, scene):
@@ -90,6 +96,13 @@ check_config(config)
 SCENES = config.get("scenes", {})
 REPLICAS = config["melting"]["replicas"]
 MD_FIGURES = ["fig4_trajectories", "fig5_trajectories", "fig5_long_trajectories"]
+FIG8_SCENES = [
+    f"fig8_{lat}{suffix}"
+    for lat in ("square", "triangular", "hexagonal")
+    for suffix in ("", "_nocurv")
+]
+FIG8 = ["fig8_curvature_md"] if all(n in SCENES for n in FIG8_SCENES) else []
+FIG9 = ["fig9_energy_conservation"] if "energy_conservation" in config else []
 
 
 def alternatives(names):
@@ -123,6 +136,23 @@ def scene_paths(names):
     return [f"results/data/md/{n}.nc" for n in names if n in SCENES]
 
 
+def map_md_points():
+    """MD datasets of the map: lattice x (potential, a_c) x cell, at stability_map.md.h."""
+    if "md" not in config["stability_map"]:
+        return []
+    combos = [
+        (p, a)
+        for p in ["rho", "rho_grad", "rho_curv", "rho_grad_curv"]
+        for a in (config["stability_map"]["md"]["a_curv"] if "curv" in p else [0.0])
+    ]
+    return [
+        f"results/data/stability_md/{lat}/{p}_ac{a:g}_{cell}.nc"
+        for lat in ["square", "triangular", "hexagonal"]
+        for p, a in combos
+        for cell in config["stability_map"]["cells"]
+    ]
+
+
 def core(*modules):
     """Source files of the spamcore modules behind a rule (editing one reruns it)."""
     return [workflow.source_path(f"../../spamcore/{m}.py") for m in modules]
@@ -141,7 +171,10 @@ def all_outputs():
     return (
         expand(
             "results/figures/{figure}.{ext}",
-            figure=LATTICE_FIGURES + ["fig6_phonons"],
+            figure=LATTICE_FIGURES
+            + ["fig6_phonons", "fig7_stability_map"]
+            + FIG8
+            + FIG9,
             ext=["png", "pdf"],
         )
         + expand(
@@ -159,5 +192,6 @@ def report_paths():
     """Every validation report (JSON) gathered into validation.md."""
     md = MD_FIGURES if REPLICAS["scenes"] else []
     energy = ["energy_conservation"] if SCENES else []
-    figures = LATTICE_FIGURES + md + energy + ["fig6_phonons"]
+    smap = ["fig7_stability_map"] if "md" in config["stability_map"] else []
+    figures = LATTICE_FIGURES + md + energy + ["fig6_phonons"] + smap + FIG8 + FIG9
     return expand("results/reports/{figure}.json", figure=figures)

@@ -85,3 +85,66 @@ rule validate_phonons:
         h=LD["dispersion_h"],
     script:
         "../scripts/validate_phonons.py"
+
+
+rule energy_conservation_study:
+    input:
+        core(*MD_CORE, "conservation"),
+    output:
+        "results/data/energy_conservation.nc",
+    log:
+        log_path("energy_conservation_study"),
+    benchmark:
+        benchmark_path("energy_conservation_study")
+    conda:
+        "../envs/spamcore.yaml"
+    params:
+        study=config.get("energy_conservation"),
+    script:
+        "../scripts/energy_conservation_study.py"
+
+
+rule plot_energy_conservation:
+    input:
+        "results/data/energy_conservation.nc",
+        core("plotting"),
+    output:
+        png=report(
+            "results/figures/fig9_energy_conservation.png",
+            caption="../report/energy_conservation.rst",
+            category="Extensions",
+            subcategory="Curvature potential (Section IV)",
+            labels={"figure": "fig9_energy_conservation"},
+        ),
+        pdf="results/figures/fig9_energy_conservation.pdf",
+    log:
+        log_path("plot_fig9_energy_conservation"),
+    benchmark:
+        benchmark_path("plot_fig9_energy_conservation")
+    conda:
+        "../envs/spamcore.yaml"
+    script:
+        "../scripts/plot_energy_conservation.py"
+
+
+rule validate_energy_conservation_study:
+    input:
+        "results/data/energy_conservation.nc",
+        code=core("conservation", "validation"),
+    output:
+        json="results/reports/fig9_energy_conservation.json",
+        html=report(
+            "results/reports/fig9_energy_conservation.html",
+            caption="../report/validation_table.rst",
+            category="Extensions",
+            subcategory="Curvature potential (Section IV)",
+            labels={"figure": "fig9_energy_conservation", "type": "validation table"},
+        ),
+    log:
+        log_path("validate_fig9_energy_conservation"),
+    benchmark:
+        benchmark_path("validate_fig9_energy_conservation")
+    conda:
+        "../envs/spamcore.yaml"
+    script:
+        "../scripts/validate_energy_conservation_study.py"

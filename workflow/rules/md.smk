@@ -120,6 +120,7 @@ rule validate_md:
         "../envs/spamcore.yaml"
     params:
         threshold=config["melting"]["threshold"],
+        figure=lambda w: w.figure,
     script:
         "../scripts/validate_md.py"
 
@@ -144,3 +145,54 @@ rule energy_conservation:
         "../envs/spamcore.yaml"
     script:
         "../scripts/energy_conservation.py"
+
+
+rule plot_curvature_md:
+    input:
+        scenes=scene_paths(FIG8_SCENES),
+        code=core("plotting"),
+    output:
+        png=report(
+            "results/figures/fig8_curvature_md.png",
+            caption="../report/curvature_md.rst",
+            category="Extensions",
+            subcategory="Curvature potential (Section IV)",
+            labels={"figure": "fig8_curvature_md"},
+        ),
+        pdf="results/figures/fig8_curvature_md.pdf",
+    log:
+        log_path("plot_fig8_curvature_md"),
+    benchmark:
+        benchmark_path("plot_fig8_curvature_md")
+    conda:
+        "../envs/spamcore.yaml"
+    params:
+        threshold=config["melting"]["threshold"],
+    script:
+        "../scripts/plot_curvature_md.py"
+
+
+rule validate_curvature_md:
+    input:
+        scenes=scene_paths(FIG8_SCENES),
+        code=core("md_claims", "validation"),
+    output:
+        json="results/reports/fig8_curvature_md.json",
+        html=report(
+            "results/reports/fig8_curvature_md.html",
+            caption="../report/validation_table.rst",
+            category="Extensions",
+            subcategory="Curvature potential (Section IV)",
+            labels={"figure": "fig8_curvature_md", "type": "validation table"},
+        ),
+    log:
+        log_path("validate_fig8_curvature_md"),
+    benchmark:
+        benchmark_path("validate_fig8_curvature_md")
+    conda:
+        "../envs/spamcore.yaml"
+    params:
+        threshold=config["melting"]["threshold"],
+        figure="fig8_curvature_md",
+    script:
+        "../scripts/validate_md.py"

@@ -21,8 +21,11 @@ def main(scene_paths, melting_path, figure, json_path, html_path, threshold,
          rule="validate_md", log=None):
     logger = setup_logging(log)
     scenes = load(scene_paths)
-    with xr.open_dataset(melting_path) as melting:
-        claims = md_claims.FIGURES[figure](scenes, melting.load(), threshold)
+    melting = None
+    if melting_path:
+        with xr.open_dataset(melting_path) as ds:
+            melting = ds.load()
+    claims = md_claims.FIGURES[figure](scenes, melting, threshold)
     attrs = provenance.provenance({"threshold": threshold, "scenes": list(scenes)}, rule)
     validation.write_report(json_path, figure, claims, attrs)
     report = validation.report(figure, claims, attrs)
@@ -32,6 +35,6 @@ def main(scene_paths, melting_path, figure, json_path, html_path, threshold,
 
 
 if __name__ == "__main__" and "snakemake" in globals():
-    main(list(snakemake.input.scenes), snakemake.input.melting,  # noqa: F821
-         snakemake.wildcards.figure, snakemake.output.json, snakemake.output.html,  # noqa: F821
+    main(list(snakemake.input.scenes), snakemake.input.get("melting"),  # noqa: F821
+         snakemake.params.figure, snakemake.output.json, snakemake.output.html,  # noqa: F821
          snakemake.params.threshold, snakemake.rule, snakemake.log[0])  # noqa: F821
