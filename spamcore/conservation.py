@@ -16,9 +16,14 @@ from spamcore import dynamics, neighbours, scenes
 def _run(scene, kernel, dt, duration, stride_steps=None):
     start, potential = scenes.build({**scene, "kernel": kernel})
     steps = int(round(duration / dt))
-    stride = stride_steps or max(1, steps // 10)
+    stride = stride_steps or _stride(steps)
     return start, dynamics.simulate(start, potential, scene["integrator"], dt, steps, stride,
                                     scene["skin"])
+
+
+def _stride(steps, frames=200):
+    """The largest divisor of steps that leaves at least `frames` frames (1 for short runs)."""
+    return next(k for k in range(max(1, steps // frames), 0, -1) if steps % k == 0)
 
 
 def crossing_steps(start, traj, h, margin=0.5):

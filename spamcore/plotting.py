@@ -6,6 +6,7 @@ the smoother function the right panel (our companion).
 """
 
 import matplotlib
+import matplotlib.ticker
 import numpy as np
 
 matplotlib.use("Agg")
@@ -243,6 +244,7 @@ def fig9_energy_conservation(ds):
     axes[0].set_xlabel("time  [reduced units]")
     axes[0].set_ylabel(r"$|E - E_0| / |E_0|$")
     axes[0].legend(frameon=False)
+    axes[1].xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
     axes[1].set_xlabel("dt")
     axes[1].set_ylabel(r"largest $|E - E_0| / |E_0|$")
     axes[2].set_xlabel("RK4 step")
