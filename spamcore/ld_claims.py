@@ -7,7 +7,7 @@ Inputs: `ld`, the Dataset of `lattice_dynamics.sweep`; `el`, the Dataset of `ela
 import numpy as np
 
 from spamcore import elastic, lattices
-from spamcore.validation import Claim
+from spamcore.validation import Claim, intervals
 
 ROUND_OFF = 1e-12
 SHEAR = 0.05  # simple-shear strain γ of the checks: x → x + γ y
@@ -76,13 +76,15 @@ def stabilises(ld, el, lattice, potential, id, claim):
     c11 = el.C11.sel(lattice=lattice, potential=potential)
     soft = (c44 <= ROUND_OFF * c11).values
     h = ld.h.values
-    bad_cells = {str(c): [float(x) for x in h[extra[:, k]]] for k, c in enumerate(ld.cell.values)
+    bad_cells = {str(c): intervals(h, extra[:, k]) for k, c in enumerate(ld.cell.values)
                  if extra[:, k].any()}
     measured = {
         "lattice dynamics": "only translations are zero modes" if not extra.any() else
-        f"extra zero modes at h = {bad_cells}",
+        "; ".join(f"extra zero modes in the {c} cell for h in "
+                  + ", ".join(f"{a:g}–{b:g}" for a, b in runs) for c, runs in bad_cells.items()),
         "elastic": f"C44 > 0 at all h (min {float(c44.min()):.3g})" if not soft.any() else
-        f"C44 = 0 (soft shear) at {int(soft.sum())} of {soft.size} h",
+        "C44 = 0 (soft shear) for h in " + ", ".join(f"{a:g}–{b:g}"
+                                                      for a, b in intervals(h, soft)),
     }
     return Claim(id, claim, "stable: no zero modes beyond translations, C44 > 0",
                  measured, "both cells, every h of the grid", not extra.any() and not soft.any())

@@ -106,10 +106,16 @@ def _cell(value):
     return str(value)
 
 
+def _measured(claim):
+    """The measured value, with the explanation of a disagreement where the claim has one."""
+    why = claim.get("details", {}).get("why")
+    return _cell(claim["measured"]) + (f" — why: {why}" if why else "")
+
+
 def rows(reports):
     """Table rows (figure, id, claim, expected, measured, tolerance, status) of reports."""
     return [
-        (r["figure"], c["id"], c["claim"], c["expected"], _cell(c["measured"]), c["tolerance"],
+        (r["figure"], c["id"], c["claim"], c["expected"], _measured(c), c["tolerance"],
          c["status"])
         for r in reports
         for c in r["claims"]

@@ -61,3 +61,10 @@ def test_markdown_table_counts():
     text, counts = validation.markdown_table(reports)
     assert sum(counts.values()) == sum(len(r["claims"]) for r in reports)
     assert text.count("\n| fig") == sum(counts.values())
+
+
+def test_the_explanation_of_a_disagreement_is_in_the_table():
+    claim = validation.Claim("x", "methods agree", "same", {"LD": "unstable"}, "tol", False,
+                             {"why": "soft shear"})
+    text, counts = validation.markdown_table([validation.report("fig7", [claim], {})])
+    assert "why: soft shear" in text and counts["fail"] == 1
