@@ -1,21 +1,13 @@
 """Draw one of Figs 1-3 (PNG and PDF) from the lattice-sum Dataset."""
 
-import json
+from script_support import plot_dataset, setup_logging
 
-import xarray as xr
-from script_support import setup_logging
-
-from spamcore import io, plotting, provenance
+from spamcore import plotting
 
 
 def main(data, figure, outputs, rule="plot_lattice_sums", log=None):
-    logger = setup_logging(log)
-    with xr.open_dataset(data) as ds:
-        ds.load()
-    fig = plotting.FIGURES[figure](ds)
-    attrs = provenance.provenance(json.loads(ds.attrs.get("config", "{}")), rule)
-    io.save_figure(fig, outputs, attrs)
-    logger.info("%s -> %s", figure, ", ".join(outputs))
+    setup_logging(log).info("%s -> %s", figure, ", ".join(outputs))
+    plot_dataset(plotting.FIGURES[figure], data, outputs, rule)
 
 
 if __name__ == "__main__" and "snakemake" in globals():

@@ -1,20 +1,13 @@
-"""Draw fig6: phonon dispersion of each lattice under each potential."""
+"""Draw fig6_phonons (PNG and PDF)."""
 
-import json
+from script_support import plot_dataset, setup_logging
 
-import xarray as xr
-from script_support import setup_logging
-
-from spamcore import io, plotting, provenance
+from spamcore import plotting
 
 
 def main(data, outputs, rule="plot_phonons", log=None):
-    logger = setup_logging(log)
-    with xr.open_dataset(data) as ds:
-        ds.load()
-    fig = plotting.fig6_phonons(ds)
-    io.save_figure(fig, outputs, provenance.provenance(json.loads(ds.attrs["config"]), rule))
-    logger.info("%s -> %s", data, ", ".join(outputs))
+    setup_logging(log).info("%s -> %s", data, ", ".join(outputs))
+    plot_dataset(plotting.fig6_phonons, data, outputs, rule)
 
 
 if __name__ == "__main__" and "snakemake" in globals():

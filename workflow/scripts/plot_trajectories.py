@@ -1,20 +1,13 @@
 """Draw the trajectory figure of one MD scene (PNG and PDF)."""
 
-import json
+from script_support import plot_dataset, setup_logging
 
-import xarray as xr
-from script_support import setup_logging
-
-from spamcore import io, plotting, provenance
+from spamcore import plotting
 
 
 def main(data, outputs, threshold, rule="plot_trajectories", log=None):
-    logger = setup_logging(log)
-    with xr.open_dataset(data) as ds:
-        ds.load()
-    fig = plotting.trajectories(ds, threshold)
-    io.save_figure(fig, outputs, provenance.provenance(json.loads(ds.attrs["config"]), rule))
-    logger.info("%s -> %s", data, ", ".join(outputs))
+    setup_logging(log).info("%s -> %s", data, ", ".join(outputs))
+    plot_dataset(lambda ds: plotting.trajectories(ds, threshold), data, outputs, rule)
 
 
 if __name__ == "__main__" and "snakemake" in globals():

@@ -1,7 +1,12 @@
-"""Shared plumbing of the workflow scripts: logging to the rule's log file."""
+"""Shared plumbing of the workflow scripts: logging, loading, writing figures and reports."""
 
+import json
 import logging
 import sys
+
+import xarray as xr
+
+from spamcore import io, provenance, validation
 
 
 def setup_logging(log_path=None):
@@ -11,3 +16,25 @@ def setup_logging(log_path=None):
                         format="%(asctime)s %(levelname)s %(name)s: %(message)s", **kwargs)
     logging.captureWarnings(True)
     return logging.getLogger("spamcore.workflow")
+
+
+def load(path):
+    """A netCDF Dataset read fully into memory (the file is closed again)."""
+    with xr.open_dataset(path) as ds:
+        return ds.load()
+
+
+def plot_dataset(draw, data, outputs, rule):
+    """draw(Dataset) → Figure, saved to outputs with the data's config and the rule."""
+    ds = load(data)
+    io.save_figure(draw(ds), outputs, provenance.provenance(json.loads(ds.attrs["config"]), rule))
+
+
+def write_validation(figure, claims, json_path, html_path, config, rule):
+    """A figure's claims as the JSON report and the HTML table of the browsable report."""
+    attrs = provenance.provenance(config, rule)
+    validation.write_report(json_path, figure, claims, attrs)
+    io.atomic_write_text(html_path, validation.html_table(
+        [validation.report(figure, claims, attrs)], f"Validation of {figure}"))
+    for c in claims:
+        logging.getLogger("spamcore.workflow").info("%s/%s: %s", figure, c.id, c.status)

@@ -2,23 +2,16 @@
 
 import json
 
-import xarray as xr
-from script_support import setup_logging
+from script_support import load, setup_logging, write_validation
 
-from spamcore import io, paper_claims, provenance, validation
+from spamcore import paper_claims
 
 
 def main(data, figure, json_path, html_path, rule="validate_lattice_sums", log=None):
-    logger = setup_logging(log)
-    with xr.open_dataset(data) as ds:
-        ds.load()
-    claims = paper_claims.FIGURES[figure](ds)
-    attrs = provenance.provenance(json.loads(ds.attrs.get("config", "{}")), rule)
-    validation.write_report(json_path, figure, claims, attrs)
-    report = validation.report(figure, claims, attrs)
-    io.atomic_write_text(html_path, validation.html_table([report], f"Validation of {figure}"))
-    for c in claims:
-        logger.info("%s/%s: %s", figure, c.id, c.status)
+    setup_logging(log)
+    ds = load(data)
+    write_validation(figure, paper_claims.FIGURES[figure](ds), json_path, html_path,
+                     json.loads(ds.attrs.get("config", "{}")), rule)
 
 
 if __name__ == "__main__" and "snakemake" in globals():

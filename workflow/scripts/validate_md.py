@@ -1,37 +1,25 @@
-"""Check the paper's claims about Figs 4-5 and the half-million-step run."""
+"""Check the paper's claims about Figs 4-5, the half-million-step run and Fig. 8."""
 
 from pathlib import Path
 
-import xarray as xr
-from script_support import setup_logging
+from script_support import load, setup_logging, write_validation
 
-from spamcore import io, md_claims, provenance, validation
+from spamcore import md_claims
 
 
-def load(paths):
+def load_scenes(paths):
     """Datasets keyed by file stem (the scene name)."""
-    out = {}
-    for path in paths:
-        with xr.open_dataset(path) as ds:
-            out[Path(path).stem] = ds.load()
-    return out
+    return {Path(path).stem: load(path) for path in paths}
 
 
 def main(scene_paths, melting_path, figure, json_path, html_path, threshold,
          rule="validate_md", log=None):
-    logger = setup_logging(log)
-    scenes = load(scene_paths)
-    melting = None
-    if melting_path:
-        with xr.open_dataset(melting_path) as ds:
-            melting = ds.load()
+    setup_logging(log)
+    scenes = load_scenes(scene_paths)
+    melting = load(melting_path) if melting_path else None
     claims = md_claims.FIGURES[figure](scenes, melting, threshold)
-    attrs = provenance.provenance({"threshold": threshold, "scenes": list(scenes)}, rule)
-    validation.write_report(json_path, figure, claims, attrs)
-    report = validation.report(figure, claims, attrs)
-    io.atomic_write_text(html_path, validation.html_table([report], f"Validation of {figure}"))
-    for c in claims:
-        logger.info("%s/%s: %s", figure, c.id, c.status)
+    write_validation(figure, claims, json_path, html_path,
+                     {"threshold": threshold, "scenes": list(scenes)}, rule)
 
 
 if __name__ == "__main__" and "snakemake" in globals():

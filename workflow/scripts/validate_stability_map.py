@@ -1,22 +1,14 @@
 """Where lattice dynamics, elastic theory and MD agree or disagree, and why."""
 
-import xarray as xr
-from script_support import setup_logging
+from script_support import load, setup_logging, write_validation
 
-from spamcore import io, provenance, stability, validation
-
-FIGURE = "fig7_stability_map"
+from spamcore import stability
 
 
 def main(data, json_path, html_path, rule="validate_stability_map", log=None):
-    logger = setup_logging(log)
-    with xr.open_dataset(data) as ds:
-        claims = stability.map_claims(ds.load())
-    attrs = provenance.provenance({"data": data}, rule)
-    validation.write_report(json_path, FIGURE, claims, attrs)
-    report = validation.report(FIGURE, claims, attrs)
-    io.atomic_write_text(html_path, validation.html_table([report], f"Validation of {FIGURE}"))
-    logger.info("%d map claims", len(claims))
+    setup_logging(log)
+    write_validation("fig7_stability_map", stability.map_claims(load(data)), json_path,
+                     html_path, {"data": data}, rule)
 
 
 if __name__ == "__main__" and "snakemake" in globals():
