@@ -13,13 +13,9 @@ from spamcore import lattices, neighbours
 MELTING_THRESHOLD = 0.1  # δb / b at which a lattice counts as melted (Lindemann's ratio)
 
 
-def _minimum_image(d, box):
-    return d - box * np.floor(d / box + 0.5)
-
-
 def rms_displacement(positions, sites, box):
     """⟨|u_i − ū|²⟩^½ per frame, u_i = minimum image of r_i − R_i, mean ū removed."""
-    u = _minimum_image(np.asarray(positions) - sites, box)
+    u = neighbours.minimum_image_vectors(np.asarray(positions) - sites, box)
     u -= u.mean(axis=-2, keepdims=True)
     return np.sqrt(np.mean(np.sum(u**2, axis=-1), axis=-1))
 
@@ -33,8 +29,8 @@ def bonds(lattice, sites, box):
 def rms_bond_change(positions, sites, box, bond_i, bond_j):
     """δb per frame: rms over bonds of |(r_i − r_j) − (R_i − R_j)| (minimum image)."""
     pos = np.asarray(positions)
-    now = _minimum_image(pos[..., bond_i, :] - pos[..., bond_j, :], box)
-    ref = _minimum_image(sites[bond_i] - sites[bond_j], box)
+    now = neighbours.minimum_image_vectors(pos[..., bond_i, :] - pos[..., bond_j, :], box)
+    ref = neighbours.minimum_image_vectors(sites[bond_i] - sites[bond_j], box)
     return np.sqrt(np.mean(np.sum((now - ref) ** 2, axis=-1), axis=-1))
 
 

@@ -29,8 +29,8 @@ def _stride(steps, frames=200):
 def crossing_steps(start, traj, h, margin=0.5):
     """Boolean per step: does some pair's distance cross h between consecutive frames?"""
     ii, jj = neighbours.pair_list(start.positions, start.box, h + margin)
-    d = traj.positions[:, ii] - traj.positions[:, jj]
-    d -= start.box * np.floor(d / start.box + 0.5)
+    d = neighbours.minimum_image_vectors(traj.positions[:, ii] - traj.positions[:, jj],
+                                         start.box)
     r = np.hypot(d[..., 0], d[..., 1]) - h
     return (r[1:] * r[:-1] < 0).any(axis=1)
 
@@ -39,16 +39,17 @@ def study(scene, kernels, dts, duration, jump_duration):
     """Dataset: energy_error (kernel, time) at the scene's dt; energy_step and crossing
     (kernel, step) over jump_duration (every step saved); max_energy_error (kernel, dt)."""
     out = {}
-    traces, steps_e, steps_c = [], [], []
+    traces, steps_e, steps_c, errors = [], [], [], []
     for kernel in kernels:
-        start, traj = _run(scene, kernel, scene["dt"], duration)
+        runs = {dt: _run(scene, kernel, dt, duration)[1] for dt in {*dts, scene["dt"]}}
+        traj = runs[scene["dt"]]
         traces.append((traj.times, (traj.total_energy - traj.total_energy[0])
                        / abs(traj.total_energy[0])))  # signed, against time
+        errors.append([_max_error(runs[dt]) for dt in dts])
         start, fine = _run(scene, kernel, scene["dt"], jump_duration, stride_steps=1)
         steps_e.append(np.abs(np.diff(fine.total_energy)) / abs(fine.total_energy[0]))
         steps_c.append(crossing_steps(start, fine, scene["h"]))
-    errors = np.array([[_max_error(_run(scene, k, dt, duration)[1]) for dt in dts]
-                       for k in kernels])
+    errors = np.array(errors)
     times = traces[0][0]
     out["energy_error"] = (("kernel", "time"), np.array([e for _, e in traces]))
     out["energy_step"] = (("kernel", "step"), np.array(steps_e))

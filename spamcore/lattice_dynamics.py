@@ -53,7 +53,7 @@ def _directed_pairs(positions, box, h):
     i = np.concatenate([ii, jj])
     j = np.concatenate([jj, ii])
     d = positions[i] - positions[j]
-    return i, j, d - box * np.floor(d / box + 0.5)
+    return i, j, neighbours.minimum_image_vectors(d, box)
 
 
 def jacobian(positions, box, kernel, h, coefficients, mass=1.0):

@@ -26,6 +26,12 @@ def minimum_image(d, length):
     return d - length * np.floor(d / length + 0.5)
 
 
+def minimum_image_vectors(d, box):
+    """NumPy form of `minimum_image` for separation vectors d (…, 2) in a box (2,)."""
+    d = np.asarray(d, dtype=np.float64)
+    return d - box * np.floor(d / box + 0.5)
+
+
 @njit(cache=True)
 def _cell_offsets(ncell):
     """Distinct neighbouring-cell offsets along one axis (−1, 0, 1 folded for < 3 cells)."""
@@ -112,7 +118,6 @@ def brute_force_pair_list(positions, box, cutoff):
     """Reference O(N²) NumPy version of `pair_list` (for tests and benchmarks)."""
     pos = np.asarray(positions, dtype=np.float64)
     box = np.asarray(box, dtype=np.float64)
-    d = pos[:, None, :] - pos[None, :, :]
-    d -= box * np.floor(d / box + 0.5)
+    d = minimum_image_vectors(pos[:, None, :] - pos[None, :, :], box)
     i, j = np.nonzero(np.triu(np.einsum("ijk,ijk->ij", d, d) < cutoff**2, k=1))
     return i, j

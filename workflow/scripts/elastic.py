@@ -1,14 +1,14 @@
 """Relaxed and unrelaxed elastic constants of the perfect lattices under each potential."""
 
-from lattice_dynamics import coefficients, grid
-from script_support import setup_logging
+from lattice_dynamics import coefficients
+from script_support import h_grid, setup_logging
 
 from spamcore import elastic, io, lattice_dynamics, provenance
 
 
 def main(output, ld, rule="elastic", log=None):
     logger = setup_logging(log)
-    ds = elastic.sweep(ld["lattices"], lattice_dynamics.POTENTIALS, grid(ld), ld["kernel"],
+    ds = elastic.sweep(ld["lattices"], lattice_dynamics.POTENTIALS, h_grid(ld), ld["kernel"],
                        coefficients(ld))
     ds.attrs.update(provenance.provenance(ld, rule))
     io.write_dataset(ds, output)

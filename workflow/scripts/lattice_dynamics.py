@@ -1,13 +1,8 @@
 """Zero modes, smallest eigenvalues and phonon dispersion of the perfect lattices."""
 
-import numpy as np
-from script_support import setup_logging
+from script_support import h_grid, setup_logging
 
 from spamcore import io, lattice_dynamics, provenance
-
-
-def grid(ld):
-    return np.linspace(ld["h"]["min"], ld["h"]["max"], ld["h"]["count"])
 
 
 def coefficients(ld):
@@ -17,7 +12,7 @@ def coefficients(ld):
 
 def main(output, ld, rule="lattice_dynamics", log=None):
     logger = setup_logging(log)
-    ds = lattice_dynamics.sweep(ld["lattices"], lattice_dynamics.POTENTIALS, grid(ld),
+    ds = lattice_dynamics.sweep(ld["lattices"], lattice_dynamics.POTENTIALS, h_grid(ld),
                                 ld["cells"], ld["kernel"], ld["dispersion_h"],
                                 ld["points_per_segment"], coefficients(ld))
     ds.attrs.update(provenance.provenance(ld, rule))

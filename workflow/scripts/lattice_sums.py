@@ -2,15 +2,9 @@
 
 import time
 
-import numpy as np
-from script_support import setup_logging
+from script_support import h_grid, setup_logging
 
 from spamcore import io, lattice_sums, provenance
-
-
-def h_grid(sweep):
-    """The evenly spaced h grid of the sweep config."""
-    return np.linspace(sweep["h"]["min"], sweep["h"]["max"], sweep["h"]["count"])
 
 
 def main(output, sweep, rule="lattice_sums", log=None):

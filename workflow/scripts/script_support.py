@@ -4,6 +4,7 @@ import json
 import logging
 import sys
 
+import numpy as np
 import xarray as xr
 
 from spamcore import io, provenance, validation
@@ -16,6 +17,11 @@ def setup_logging(log_path=None):
                         format="%(asctime)s %(levelname)s %(name)s: %(message)s", **kwargs)
     logging.captureWarnings(True)
     return logging.getLogger("spamcore.workflow")
+
+
+def h_grid(section):
+    """The evenly spaced h grid {min, max, count} of a config section."""
+    return np.linspace(section["h"]["min"], section["h"]["max"], section["h"]["count"])
 
 
 def load(path):

@@ -1,16 +1,15 @@
 """Lattice-dynamics and elastic verdicts of the stability map (no simulation)."""
 
-import numpy as np
-from script_support import setup_logging
+from script_support import h_grid, setup_logging
 
 from spamcore import io, lattice_dynamics, provenance, stability
 
 
 def main(output, smap, kernel, rule="stability_theory", log=None):
     logger = setup_logging(log)
-    h = np.linspace(smap["h"]["min"], smap["h"]["max"], smap["h"]["count"])
     ds = stability.theory_map(["square", "triangular", "hexagonal"],
-                              lattice_dynamics.POTENTIALS, smap["a_curv"], h, smap["cells"],
+                              lattice_dynamics.POTENTIALS, smap["a_curv"], h_grid(smap),
+                              smap["cells"],
                               kernel)
     ds.attrs.update(provenance.provenance({**smap, "kernel": kernel}, rule))
     for label, per_lattice in smap["cells"].items():
