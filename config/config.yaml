@@ -145,3 +145,37 @@ energy_conservation:
     seed: 1
     displacement_rms: 0.02
     skin: 0.3
+
+# Time-step stability (fig11): the largest stable dt of each integrator, by bisection on short
+# runs, against the Hessian estimate y_max / omega_max (RK4: y_max = 2 sqrt 2, Verlet: 2).
+# rk2 has no stable interval on the imaginary axis (|R(iy)|^2 = 1 + y^4/4), so it is not here.
+timestep_stability:
+  integrators: [rk4, verlet]
+  potentials: [rho, rho_grad, rho_curv, rho_grad_curv]
+  kernels: [lucy, smooth]
+  coefficients: {rho: 1.0, grad: 1.0, curv: 1.0}   # a of each term where it is switched on
+  steps: 2000             # length of each trial run
+  blowup: 100.0           # unstable: non-finite energy, or |E - E0| > blowup |E0|
+  rtol: 0.005             # the bisection stops when the bracket is within 0.5 %
+  linear_rms: 0.0002      # displacements of the linear-limit runs (the scene's are 0.02)
+  scene:
+    <<: *fig4             # the fig4/fig5 honeycomb; dt is the bisection's first trial
+    coefficients: {rho: 1.0, grad: 1.0}   # replaced per potential
+
+# Accuracy against cost (fig10): a dt sweep of each integrator on named scenes.
+accuracy_vs_cost:
+  scenes: [fig5, fig8_hexagonal]   # the paper's Fig. 5 scene and a curvature scene
+  integrators: [rk4, verlet, rk2]
+  dts: [0.4, 0.2, 0.1, 0.05, 0.025, 0.0125]   # each must divide frame_time
+  duration: 2000.0        # simulated time of each run: the paper's 40 000 steps of 0.05
+  frame_time: 0.4         # a frame (energy sample) every 0.4 time units
+  horizon: 20.0           # position error measured at t = 20, before chaos amplifies it
+  reference_dt: 0.0015625 # RK4 reference (0.0125 / 8); it is checked against 2 x reference_dt
+  required_energy_error: 1.0e-4   # the accuracy the paper's runs need (energy claims' tolerance)
+
+# Lattice-sum convergence (fig12): what h buys in accuracy (the lattice_sums sweep) and costs.
+lattice_sum_convergence:
+  cost_h: [2.0, 3.0, 4.0, 5.0]    # h of the force-cost measurements
+  cost_lattice: hexagonal
+  cost_cells: [16, 12]            # 768 particles; the box must exceed 2 max(cost_h)
+  coefficients: {rho: 1.0, grad: 1.0}

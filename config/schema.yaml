@@ -151,6 +151,95 @@ properties:
       duration: {type: number, exclusiveMinimum: 0}
       jump_duration: {type: number, exclusiveMinimum: 0}
       scene: {$ref: "#/$defs/scene"}
+  timestep_stability:
+    description: largest stable dt of each integrator (bisection) against the Hessian estimate
+    type: object
+    additionalProperties: false
+    required: [integrators, potentials, kernels, coefficients, steps, blowup, rtol, linear_rms,
+               scene]
+    properties:
+      integrators:
+        description: integrators with a stable interval on the imaginary axis
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: string, enum: [rk4, verlet]}
+      potentials:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: string, enum: [rho, rho_grad, rho_curv, rho_grad_curv]}
+      kernels:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: string, enum: [lucy, smooth]}
+      coefficients:
+        $ref: "#/$defs/term_coefficients"
+        required: [rho, grad, curv]
+      steps: {type: integer, minimum: 1, description: length of each trial run}
+      blowup:
+        type: number
+        exclusiveMinimum: 0
+        description: unstable when |E - E0| > blowup |E0| (or non-finite)
+      rtol:
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+        description: relative width of the final bisection bracket
+      linear_rms:
+        type: number
+        exclusiveMinimum: 0
+        description: rms displacement of the linear-limit runs
+      scene: {$ref: "#/$defs/scene"}
+  accuracy_vs_cost:
+    description: energy and position error against wall-clock cost over a dt sweep
+    type: object
+    additionalProperties: false
+    required: [scenes, integrators, dts, duration, frame_time, horizon, reference_dt,
+               required_energy_error]
+    properties:
+      scenes:
+        description: names of entries of `scenes`
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: string, pattern: "^[A-Za-z0-9_-]+$"}
+      integrators:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: string, enum: [rk4, verlet, rk2]}
+      dts:
+        description: time steps, each dividing frame_time
+        type: array
+        minItems: 2
+        uniqueItems: true
+        items: {type: number, exclusiveMinimum: 0}
+      duration: {type: number, exclusiveMinimum: 0, description: simulated time of each run}
+      frame_time: {type: number, exclusiveMinimum: 0, description: time between energy samples}
+      horizon:
+        type: number
+        exclusiveMinimum: 0
+        description: time of the position error (a multiple of frame_time, at most duration)
+      reference_dt: {type: number, exclusiveMinimum: 0, description: dt of the RK4 reference}
+      required_energy_error:
+        type: number
+        exclusiveMinimum: 0
+        description: the energy accuracy at which the integrators' costs are compared
+  lattice_sum_convergence:
+    description: lattice-sum errors against neighbours in range, and the force cost
+    type: object
+    additionalProperties: false
+    required: [cost_h, cost_lattice, cost_cells, coefficients]
+    properties:
+      cost_h:
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0}
+      cost_lattice: {type: string, enum: [square, triangular, hexagonal]}
+      cost_cells: {$ref: "#/$defs/cells"}
+      coefficients: {$ref: "#/$defs/term_coefficients"}
   lattice_dynamics:
     description: lattice dynamics (Hessian, phonons) and elastic constants of perfect lattices
     type: object
@@ -214,30 +303,31 @@ $defs:
       kernel: {type: string, enum: [lucy, smooth]}
       h: {type: number, exclusiveMinimum: 0, description: range of the weight function}
       mass: {type: number, exclusiveMinimum: 0}
-      coefficients:
-        description: coefficients of the potential terms
-        type: object
-        additionalProperties: false
-        required: [rho, grad]
-        properties:
-          rho: {type: number, minimum: 0, description: a_rho of 1/2 (rho - rho0)^2}
-          grad: {type: number, minimum: 0, description: a_grad of 1/2 |grad rho|^2}
-          curv:
-            type: number
-            minimum: 0
-            default: 0
-            description: a_curv of 1/2 (rho_xx - rho_yy)^2 + 2 rho_xy^2
+      coefficients: {$ref: "#/$defs/term_coefficients"}
       rho0:
         description: target density; null for the perfect lattice's site density
         type: [number, "null"]
         exclusiveMinimum: 0
-      integrator: {type: string, enum: [rk4, verlet]}
+      integrator: {type: string, enum: [rk4, verlet, rk2]}
       dt: {type: number, exclusiveMinimum: 0, description: time step}
       steps: {type: integer, minimum: 1, description: number of time steps}
       stride: {type: integer, minimum: 1, description: steps between saved frames}
       seed: {type: integer, minimum: 0, description: seed of the initial displacements}
       displacement_rms: {type: number, minimum: 0, description: rms initial displacement}
       skin: {type: number, minimum: 0, description: Verlet skin of the pair list}
+  term_coefficients:
+    description: coefficients of the potential terms
+    type: object
+    additionalProperties: false
+    required: [rho, grad]
+    properties:
+      rho: {type: number, minimum: 0, description: a_rho of 1/2 (rho - rho0)^2}
+      grad: {type: number, minimum: 0, description: a_grad of 1/2 |grad rho|^2}
+      curv:
+        type: number
+        minimum: 0
+        default: 0
+        description: a_curv of 1/2 (rho_xx - rho_yy)^2 + 2 rho_xy^2
   cells:
     type: array
     items: {type: integer, minimum: 1}

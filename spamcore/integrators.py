@@ -1,7 +1,10 @@
 """Time integrators for dq/dt = v, dv/dt = F(q)/m, in numba, with a Verlet-skin pair list.
 
 * ``rk4``: the classic fourth-order Runge–Kutta of the paper (four force evaluations a step);
-* ``verlet``: velocity Verlet, v += ½dt a; q += dt v; a = a(q); v += ½dt a (one evaluation).
+* ``verlet``: velocity Verlet, v += ½dt a; q += dt v; a = a(q); v += ½dt a (one evaluation);
+* ``rk2``: the second-order midpoint Runge–Kutta, q_½ = q + ½dt v, v_½ = v + ½dt a(q);
+  q += dt v_½, v += dt a(q_½) (two evaluations).  Its amplification factor on an oscillator,
+  |1 + iωdt − (ωdt)²/2|² = 1 + (ωdt)⁴/4, exceeds 1 at every dt: no stable interval.
 
 Both move the total momentum only by round-off: every stage adds Σ_i F_i = 0 (pair forces).
 Forces come from `potentials.forces` over a pair list of cutoff h + skin, rebuilt when a
@@ -14,8 +17,9 @@ from numba import njit
 from spamcore import potentials
 from spamcore.neighbours import _pair_list, minimum_image
 
-INTEGRATORS = ("rk4", "verlet")
-RK4, VERLET = 0, 1
+INTEGRATORS = ("rk4", "verlet", "rk2")
+RK4, VERLET, RK2 = 0, 1, 2
+EVALUATIONS = {"rk4": 4, "verlet": 1, "rk2": 2}  # force evaluations per step
 OK, NONFINITE, ENERGY_EXPLODED = 0, 1, 2
 STATUS = {OK: "ok", NONFINITE: "non-finite positions or energy",
           ENERGY_EXPLODED: "energy error above the blow-up limit"}
@@ -84,6 +88,22 @@ def _verlet_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h, coeffs
 
 
 @njit(cache=True)
+def _rk2_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h, coeffs, rho0, geo, work):
+    """One midpoint-RK2 step; `force` is F(q) on entry and F(q_new) on exit.
+
+    work: scratch (5, N, 2); rows 0 and 1 hold q and v_½.
+    """
+    q0, vhalf = work[0], work[1]
+    q0[:] = pos
+    vhalf[:] = vel + 0.5 * dt * force * inv_m
+    pos += 0.5 * dt * vel
+    potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, geo)
+    pos[:] = q0 + dt * vhalf
+    vel += dt * force * inv_m
+    return potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, geo)
+
+
+@njit(cache=True)
 def advance(pos, vel, force, masses, box, kid, h, coeffs, rho0, integrator, dt, nsteps,
             ii, jj, ref, skin, e_start, blowup, e_floor):
     """Advance `nsteps` steps in place (pos, vel, force, ref updated).
@@ -108,6 +128,9 @@ def advance(pos, vel, force, masses, box, kid, h, coeffs, rho0, integrator, dt, 
             geo = np.empty((ii.size, potentials.GEO))
         if integrator == RK4:
             energies = _rk4_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h,
+                                 coeffs, rho0, geo, work)
+        elif integrator == RK2:
+            energies = _rk2_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h,
                                  coeffs, rho0, geo, work)
         else:
             energies = _verlet_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h,

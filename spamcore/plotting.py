@@ -253,8 +253,129 @@ def fig9_energy_conservation(ds):
     return fig
 
 
+INTEGRATOR_STYLE = {"rk4": ("tab:blue", "o"), "verlet": ("tab:orange", "s"),
+                    "rk2": ("tab:purple", "^")}
+
+
+def fig10_accuracy_vs_cost(ds):
+    """Energy and position error against wall-clock cost for each integrator's dt sweep,
+    the Pareto front (dashed) and the paper's choice (star); one column per scene."""
+    from spamcore.timestep import PAPER_CHOICE, pareto_front
+
+    with plt.rc_context(STYLE):
+        fig, axes = plt.subplots(2, ds.sizes["scene"], figsize=(7.0, 5.4), squeeze=False,
+                                 sharex="col", layout="constrained")
+    rows = (("energy_error", r"largest $|E - E_0| / |E_0|$"),
+            ("position_error", f"rms position error at t = {ds.attrs['horizon']:g}  [l]"))
+    cost = ds.seconds_per_time_unit
+    for col, scene in enumerate(ds.scene.values):
+        axes[0, col].set_title(str(scene), fontsize=9)
+        axes[-1, col].set_xlabel("wall-clock seconds per unit simulated time")
+        for row, (var, label) in enumerate(rows):
+            ax = axes[row, col]
+            for integ in ds.integrator.values:
+                colour, marker = INTEGRATOR_STYLE.get(str(integ), ("k", "x"))
+                ax.loglog(cost.sel(scene=scene, integrator=integ),
+                          ds[var].sel(scene=scene, integrator=integ), marker=marker,
+                          color=colour, markersize=4, label=str(integ))
+            c = cost.sel(scene=scene).values.ravel()
+            e = ds[var].sel(scene=scene).values.ravel()
+            front = pareto_front(c, e)
+            ax.step(c[front], e[front], where="post", color="k", linestyle="--",
+                    linewidth=0.8, label="Pareto front")
+            paper = ds.sel(scene=scene, integrator=PAPER_CHOICE[0])
+            if PAPER_CHOICE[1] in ds.dt.values:
+                p = paper.sel(dt=PAPER_CHOICE[1])
+                ax.plot(p.seconds_per_time_unit, p[var], "*", color="gold", markersize=11,
+                        markeredgecolor="k", label="paper: RK4, dt = 0.05", zorder=5)
+            ax.set_ylabel(label)
+        if "required_energy_error" in ds.attrs:
+            axes[0, col].axhline(ds.attrs["required_energy_error"], color="0.5",
+                                 linewidth=0.8, linestyle=":")
+    axes[0, 0].legend(frameon=False, fontsize=7)
+    return fig
+
+
+def fig11_timestep_stability(ds):
+    """Largest stable dt found by bisection against the Hessian estimate (left) and their
+    ratio per potential (right); filled: linear-limit displacements, open: the scene's."""
+    with plt.rc_context(STYLE):
+        fig, (left, right) = plt.subplots(1, 2, figsize=(7.0, 3.2), layout="constrained")
+    est = ds.dt_estimate
+    span = np.array([est.min() * 0.8, est.max() * 1.2])
+    left.fill_between(span, 0.9 * span, 1.1 * span, color="0.9", label="±10 %")
+    left.plot(span, span, color="0.5", linewidth=0.8)
+    right.axhspan(0.9, 1.1, color="0.9")
+    right.axhline(1.0, color="0.5", linewidth=0.8)
+    x = np.arange(ds.sizes["potential"])
+    offsets = np.linspace(-0.25, 0.25, ds.sizes["integrator"] * ds.sizes["kernel"])
+    k = 0
+    for integ in ds.integrator.values:
+        colour, marker = INTEGRATOR_STYLE.get(str(integ), ("k", "x"))
+        for kernel in ds.kernel.values:
+            sel = ds.sel(integrator=integ, kernel=kernel)
+            style = dict(marker=marker, linestyle="none", markersize=5, color=colour,
+                         markeredgecolor=KERNEL_COLOUR.get(str(kernel), "k"))
+            for var, fill in (("dt_max_linear", colour), ("dt_max", "none")):
+                lab = f"{integ}, {kernel}" if var == "dt_max_linear" else None
+                left.plot(sel.dt_estimate, sel[var], markerfacecolor=fill, label=lab, **style)
+                right.plot(x + offsets[k], sel[var] / sel.dt_estimate, markerfacecolor=fill,
+                           **style)
+            k += 1
+    left.set_xlabel(r"estimate $y_{max} / \omega_{max}$  [t]")
+    left.set_ylabel(r"largest stable dt (bisection)  [t]")
+    left.legend(frameon=False, fontsize=6)
+    right.set_xticks(x, [POTENTIAL_LABEL.get(str(p), str(p)) for p in ds.potential.values],
+                     fontsize=6, rotation=15)
+    right.set_ylabel(r"dt$_{max}$ / estimate")
+    right.set_title(f"open: displacements {ds.attrs['displacement_rms']:g}, filled: "
+                    f"{ds.attrs['linear_rms']:g}", fontsize=7)
+    return fig
+
+
+def fig12_lattice_sum_convergence(ds):
+    """Density error and Einstein-estimate error against the mean number of neighbours in
+    range πh² − 1 (colour: lattice; solid: Lucy, dotted: smooth; the lattices' own counts
+    are the staircase `neighbours` of the Dataset), and the force cost per particle."""
+    with plt.rc_context(STYLE):
+        fig, axes = plt.subplots(1, 3, figsize=(7.0, 2.7), layout="constrained")
+    dash = {"lucy": "-", "smooth": ":"}
+    for kernel in ds.kernel.values:
+        for lat in ds.lattice.values:
+            style = {**LATTICE_STYLE.get(str(lat), {}), "linestyle": dash.get(str(kernel), "-")}
+            n = np.pi * ds.h**2 - 1.0
+            label = f"{lat}" if kernel == ds.kernel.values[0] else None
+            for ax, var in zip(axes[:2], ("density_error", "estimate_error"), strict=True):
+                ax.semilogy(n, ds[var].sel(kernel=kernel, lattice=lat), label=label, **style)
+        axes[2].plot(np.pi * ds.cost_h**2 - 1.0, ds.force_cost.sel(kernel=kernel), "o",
+                     linestyle=dash.get(str(kernel), "-"),
+                     color=KERNEL_COLOUR.get(str(kernel), "k"), label=str(kernel))
+    axes[0].set_ylabel(r"$|\rho_i - 1|$")
+    axes[1].set_ylabel(r"$|\kappa_{integral} - \kappa_{lattice}| / \kappa_{lattice}$")
+    axes[2].set_ylabel(r"force evaluation  [$\mu$s / particle]")
+    axes[2].set_title(f"{ds.attrs['cost_lattice']}, {ds.attrs['cost_particles']} particles, "
+                      r"$\Phi_\rho + \Phi_{\nabla\rho}$", fontsize=7)
+    for ax in axes:
+        ax.set_xlabel(r"neighbours in range $\pi h^2 - 1$")
+        top = ax.secondary_xaxis("top", functions=(lambda n: np.sqrt((np.maximum(n, 0) + 1)
+                                                                      / np.pi),
+                                                   lambda h: np.pi * h**2 - 1))
+        top.set_xlabel("h", fontsize=7, labelpad=1)
+        top.tick_params(labelsize=6)
+    axes[1].legend(frameon=False, fontsize=7, title="solid: Lucy, dotted: smooth",
+                   title_fontsize=6)
+    axes[2].legend(frameon=False, fontsize=7)
+    return fig
+
+
 FIGURES = {
     "fig1_density": fig1_density,
     "fig2_einstein": fig2_einstein,
     "fig3_bulk_modulus": fig3_bulk_modulus,
+    "fig6_phonons": fig6_phonons,
+    "fig7_stability_map": fig7_stability_map,
+    "fig9_energy_conservation": fig9_energy_conservation,
+    "fig10_accuracy_vs_cost": fig10_accuracy_vs_cost,
+    "fig11_timestep_stability": fig11_timestep_stability,
+    "fig12_lattice_sum_convergence": fig12_lattice_sum_convergence,
 }

@@ -53,6 +53,21 @@ TINY_CONFIG = {
         "jump_duration": 5.0,
         "scene": {**TINY_SCENE, "coefficients": {"rho": 1.0, "grad": 1.0, "curv": 1.0}},
     },
+    "timestep_stability": {
+        "integrators": ["rk4", "verlet"], "potentials": ["rho", "rho_grad_curv"],
+        "kernels": ["smooth"], "coefficients": {"rho": 1.0, "grad": 1.0, "curv": 1.0},
+        "steps": 300, "blowup": 100.0, "rtol": 0.02, "linear_rms": 0.0002,
+        "scene": TINY_SCENE,
+    },
+    "accuracy_vs_cost": {
+        "scenes": ["fig5"], "integrators": ["rk4", "verlet", "rk2"], "dts": [0.2, 0.1, 0.05],
+        "duration": 20.0, "frame_time": 0.4, "horizon": 4.0, "reference_dt": 0.0125,
+        "required_energy_error": 1e-4,
+    },
+    "lattice_sum_convergence": {
+        "cost_h": [2.0, 3.0], "cost_lattice": "hexagonal", "cost_cells": [4, 3],
+        "coefficients": {"rho": 1.0, "grad": 1.0},
+    },
     "melting": {
         "threshold": 1.0,
         "report_thresholds": [0.1, 0.5, 1.0],

@@ -29,21 +29,20 @@ def _errors(integrator, dt, reference, duration=20.0):
             np.abs(traj.positions[-1] - reference).max())
 
 
-@pytest.mark.parametrize("integrator,order", [("rk4", 4), ("verlet", 2)])
-def test_convergence_order(integrator, order):
-    """Position error ∝ dt^order; energy error ∝ dt^order for Verlet, and at least dt⁴ for RK4
-    (near-harmonic motion: RK4's energy error is dissipative, ∝ dt⁵).  The smooth kernel:
+@pytest.mark.parametrize("integrator,order,energy_order,largest_dt", [
+    ("rk4", 4, (3.7, 5.5), 0.4), ("verlet", 2, (1.7, 2.3), 0.4), ("rk2", 2, (2.6, 3.4), 0.2)])
+def test_convergence_order(integrator, order, energy_order, largest_dt):
+    """Position error ∝ dt^order.  Energy error: ∝ dt² for Verlet (bounded, oscillating); at
+    least dt⁴ for RK4 (near-harmonic motion: its per-step error is ∝ dt⁶, dissipative, so
+    ∝ dt⁵ over a fixed time); ∝ dt³ for RK2 (per-step growth (ωdt)⁴/8).  The smooth kernel:
     Lucy's w‴ jumps at r = h, which costs RK4 its order whenever a pair crosses h."""
     reference = dynamics.simulate(*_scene(), "rk4", 0.0125, 1600, 1600).positions[-1]
-    dts = np.array([0.4, 0.2, 0.1])
+    dts = largest_dt / np.array([1.0, 2.0, 4.0])  # RK2 is asymptotic only below 0.4
     energy, position = np.array([_errors(integrator, dt, reference) for dt in dts]).T
     energy_slope = np.polyfit(np.log(dts), np.log(energy), 1)[0]
     position_slope = np.polyfit(np.log(dts), np.log(position), 1)[0]
     assert position_slope == pytest.approx(order, abs=0.4)
-    if integrator == "rk4":
-        assert 3.7 <= energy_slope <= 5.5
-    else:
-        assert energy_slope == pytest.approx(order, abs=0.3)
+    assert energy_order[0] <= energy_slope <= energy_order[1]
 
 
 @pytest.mark.parametrize("integrator", integrators.INTEGRATORS)

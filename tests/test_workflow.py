@@ -70,8 +70,8 @@ def test_editing_the_h_grid_reruns_only_what_depends_on_it(workdir):
     config["lattice_sums"]["h"]["count"] = 16
     write_config(workdir, config)
     jobs = _jobs(snakemake(workdir, "--dry-run").stdout)
-    assert jobs == ["lattice_sums", "plot_lattice_sums", "validate_lattice_sums",
-                    "validation_summary"]
+    assert jobs == ["lattice_sum_convergence", "lattice_sums", "plot_lattice_sums",
+                    "plot_speed_accuracy", "validate_lattice_sums", "validation_summary"]
 
 
 def test_editing_one_scene_reruns_that_scene_only(workdir):
@@ -123,6 +123,16 @@ BAD_CONFIGS = {
                                     "melting.replicas.scenes"),
     "replica box shorter than 2h": (("melting", "replicas", "cells"), [[2, 2]],
                                     "melting.replicas.cells"),
+    "dt not dividing the frame time": (("accuracy_vs_cost", "dts"), [0.3, 0.1],
+                                       "accuracy_vs_cost.dts"),
+    "accuracy sweep of an unknown scene": (("accuracy_vs_cost", "scenes"), ["fig6"],
+                                           "accuracy_vs_cost.scenes"),
+    "stability search of an unstable integrator": (("timestep_stability", "integrators"),
+                                                   ["rk2"], "timestep_stability.integrators.0"),
+    "stability search from a stressed start": (("timestep_stability", "scene", "rho0"), 1.1,
+                                               "timestep_stability.scene.rho0"),
+    "cost box shorter than 2h": (("lattice_sum_convergence", "cost_h"), [2.0, 9.0],
+                                 "lattice_sum_convergence.cost_cells"),
 }
 
 
@@ -210,6 +220,37 @@ def test_stability_map_and_curvature_md(tiny_run):
     fig8 = json.loads((tiny_run / "results/reports/fig8_curvature_md.json").read_text())
     assert {c["id"] for c in fig8["claims"]} == {"curvature_md_square", "curvature_md_triangular",
                                                  "curvature_md_hexagonal"}
+
+
+def test_speed_accuracy_outputs(tiny_run):
+    with xr.open_dataset(tiny_run / "results/data/accuracy_vs_cost.nc") as acc:
+        for name in ("energy_error", "position_error", "seconds_per_time_unit"):
+            assert acc[name].dims == ("integrator", "dt", "scene"), name
+            assert acc[name].attrs["units"] and acc[name].attrs["long_name"]
+        assert list(acc.integrator.values) == ["rk4", "verlet", "rk2"]
+        assert bool(acc.stable.sel(integrator="rk4").all())
+        rk4 = acc.energy_error.sel(integrator="rk4", scene="fig5")
+        assert (rk4.sortby("dt").diff("dt") > 0).all()  # larger dt, larger error
+    with xr.open_dataset(tiny_run / "results/data/timestep_stability.nc") as stab:
+        for name in ("dt_max", "dt_estimate"):
+            assert stab[name].dims == ("integrator", "potential", "kernel"), name
+            assert stab[name].attrs["units"] == "t"
+        ratio = stab.dt_max_linear / stab.dt_estimate
+        assert float(abs(ratio - 1).max()) < 0.05
+    with xr.open_dataset(tiny_run / "results/data/lattice_sum_convergence.nc") as conv:
+        assert conv.density_error.dims == ("kernel", "lattice", "h")
+        assert (conv.force_cost > 0).all()
+    for figure in ("fig10_accuracy_vs_cost", "fig11_timestep_stability",
+                   "fig12_lattice_sum_convergence"):
+        for ext in ("png", "pdf"):
+            assert (tiny_run / f"results/figures/{figure}.{ext}").stat().st_size > 10_000
+    ids = {f: {c["id"] for c in json.loads(
+        (tiny_run / f"results/reports/{f}.json").read_text())["claims"]}
+        for f in ("fig10_accuracy_vs_cost", "fig11_timestep_stability")}
+    assert {"energy_order_rk4", "energy_order_verlet",
+            "cheapest_at_required_accuracy"} <= ids["fig10_accuracy_vs_cost"]
+    assert {"stability_limit_rk4_linear", "stability_limit_verlet_scene"} <= ids[
+        "fig11_timestep_stability"]
 
 
 def test_browsable_report(tiny_run):

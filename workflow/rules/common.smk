@@ -61,6 +61,7 @@ def check_config(config):
             check_box(
                 "melting.replicas.cells", {**config["scenes"][name], "cells": cells}
             )
+    check_speed_accuracy(config)
     smap = config["stability_map"]
     if "md" in smap:
         for label, per_lattice in smap["cells"].items():
@@ -77,6 +78,53 @@ def check_scene(key, scene):
             f"got {scene['stride']}"
         )
     check_box(f"{key}.cells", scene)
+
+
+def check_divides(key, step, total, total_name):
+    """step must divide total (to round-off)."""
+    n = round(total / step)
+    if n < 1 or abs(n * step - total) > 1e-9 * total:
+        refuse(
+            f"config error at '{key}': {step:g} must divide {total_name} = {total:g}"
+        )
+
+
+def check_speed_accuracy(config):
+    """The dt sweep's scenes exist and its time grid fits; the stability scene starts from
+    the stress-free lattice; the cost box exceeds 2h."""
+    study = config.get("accuracy_vs_cost")
+    if study:
+        for name in study["scenes"]:
+            if name not in config.get("scenes", {}):
+                refuse(
+                    f"config error at 'accuracy_vs_cost.scenes': {name!r} is not a scene; "
+                    f"scenes are {list(config.get('scenes', {}))}"
+                )
+        frame = study["frame_time"]
+        for dt in [*study["dts"], study["reference_dt"], 2 * study["reference_dt"]]:
+            check_divides("accuracy_vs_cost.dts", dt, frame, "frame_time")
+        check_divides(
+            "accuracy_vs_cost.frame_time", frame, study["duration"], "duration"
+        )
+        check_divides("accuracy_vs_cost.horizon", frame, study["horizon"], "horizon")
+        if study["horizon"] > study["duration"]:
+            refuse(
+                "config error at 'accuracy_vs_cost.horizon': must not exceed duration"
+            )
+    stab = config.get("timestep_stability")
+    if stab:
+        check_scene("timestep_stability.scene", stab["scene"])
+        if stab["scene"].get("rho0") is not None:
+            refuse(
+                "config error at 'timestep_stability.scene.rho0': must be null (the "
+                "Hessian estimate holds for the stress-free lattice)"
+            )
+    conv = config.get("lattice_sum_convergence")
+    if conv:
+        scene = {"lattice": conv["cost_lattice"], "cells": conv["cost_cells"]}
+        check_box(
+            "lattice_sum_convergence.cost_cells", {**scene, "h": max(conv["cost_h"])}
+        )
 
 
 def check_box(key, scene):
@@ -103,6 +151,18 @@ FIG8_SCENES = [
 ]
 FIG8 = ["fig8_curvature_md"] if all(n in SCENES for n in FIG8_SCENES) else []
 FIG9 = ["fig9_energy_conservation"] if "energy_conservation" in config else []
+SPEED_ACCURACY = {  # figure: its dataset (made when its config section is present)
+    f: d
+    for f, d in [
+        ("fig10_accuracy_vs_cost", "accuracy_vs_cost"),
+        ("fig11_timestep_stability", "timestep_stability"),
+        ("fig12_lattice_sum_convergence", "lattice_sum_convergence"),
+    ]
+    if d in config
+}
+SPEED_ACCURACY_REPORTS = [
+    f for f in SPEED_ACCURACY if f != "fig12_lattice_sum_convergence"
+]
 
 
 def alternatives(names):
@@ -174,7 +234,8 @@ def all_outputs():
             figure=LATTICE_FIGURES
             + ["fig6_phonons", "fig7_stability_map"]
             + FIG8
-            + FIG9,
+            + FIG9
+            + list(SPEED_ACCURACY),
             ext=["png", "pdf"],
         )
         + expand(
@@ -194,4 +255,5 @@ def report_paths():
     energy = ["energy_conservation"] if SCENES else []
     smap = ["fig7_stability_map"] if "md" in config["stability_map"] else []
     figures = LATTICE_FIGURES + md + energy + ["fig6_phonons"] + smap + FIG8 + FIG9
+    figures += SPEED_ACCURACY_REPORTS
     return expand("results/reports/{figure}.json", figure=figures)

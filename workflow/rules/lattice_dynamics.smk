@@ -56,8 +56,10 @@ rule plot_phonons:
         benchmark_path("plot_fig6_phonons")
     conda:
         "../envs/spamcore.yaml"
+    params:
+        figure="fig6_phonons",
     script:
-        "../scripts/plot_phonons.py"
+        "../scripts/plot_figure.py"
 
 
 rule validate_phonons:
@@ -123,8 +125,10 @@ rule plot_energy_conservation:
         benchmark_path("plot_fig9_energy_conservation")
     conda:
         "../envs/spamcore.yaml"
+    params:
+        figure="fig9_energy_conservation",
     script:
-        "../scripts/plot_energy_conservation.py"
+        "../scripts/plot_figure.py"
 
 
 rule validate_energy_conservation_study:

@@ -39,8 +39,10 @@ rule plot_lattice_sums:
         figure="|".join(LATTICE_FIGURES),
     conda:
         "../envs/spamcore.yaml"
+    params:
+        figure=lambda w: w.figure,
     script:
-        "../scripts/plot_lattice_sums.py"
+        "../scripts/plot_figure.py"
 
 
 rule validate_lattice_sums:

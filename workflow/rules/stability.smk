@@ -92,8 +92,10 @@ rule plot_stability_map:
         benchmark_path("plot_fig7_stability_map")
     conda:
         "../envs/spamcore.yaml"
+    params:
+        figure="fig7_stability_map",
     script:
-        "../scripts/plot_stability_map.py"
+        "../scripts/plot_figure.py"
 
 
 rule validate_stability_map:
