@@ -186,8 +186,9 @@ def markdown(rows, search):
     machine = (f"{platform.machine()}, {platform.processor() or 'cpu'}, Python "
                f"{platform.python_version()}, single thread")
     lines = [f"# Force evaluation per particle ({machine})", "",
-             "µs per particle per force evaluation; h = 3 (≈ 26 pairs within h + skin per "
-             "particle); ratios below 1 mean spamcore is faster.", ""]
+             f"µs per particle per force evaluation; h = {H:g}, "
+             f"{rows[0]['pairs_per_particle']:.0f} pairs per particle in the half pair list of "
+             f"cutoff h + skin = {H + SKIN:g}; ratios below 1 mean spamcore is faster.", ""]
     sizes = sorted({r["n_particles"] for r in rows})
     for kernel in KERNELS:
         lines += [f"## {kernel}", "",

@@ -118,14 +118,14 @@ def advance(pos, vel, force, masses, box, kid, h, coeffs, rho0, integrator, dt, 
     kinetic = 0.0
     rebuilds = 0
     limit = blowup * max(abs(e_start), e_floor)
-    geo = np.empty((ii.size, potentials.GEO))  # scratch of potentials.forces, a row a pair
+    geo = potentials.pair_workspace(ii.size)  # scratch of potentials.forces
     work = np.empty((5, pos.shape[0], 2))  # scratch of the RK4 stages
     for step in range(nsteps):
         if _needs_rebuild(pos, vel, ref, box, dt, skin):
             ii, jj = _pair_list(pos, box, h + skin)
             ref[:] = pos
             rebuilds += 1
-            geo = np.empty((ii.size, potentials.GEO))
+            geo = potentials.pair_workspace(ii.size)
         if integrator == RK4:
             energies = _rk4_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h,
                                  coeffs, rho0, geo, work)

@@ -28,20 +28,24 @@ from numba import njit
 from spamcore import kernels
 
 TERMS = ("rho", "grad", "curv")  # order of the coefficients and of the energies returned
-GEO = 7  # columns of the per-pair scratch: e_x, e_y, w′, w′/r, s = w″ − w′/r, s′, 1/r
-
-
-def pair_workspace(npairs):
-    """Scratch array of `forces` for a pair list of npairs pairs (reused between calls)."""
-    return np.empty((npairs, GEO))
+GEO = 7  # rows of the per-pair scratch: e_x, e_y, w′, w′/r, s = w″ − w′/r, s′, 1/r
 
 
 @njit(cache=True)
-def _pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_curv):
-    """ρ_i, ∇ρ_i and (if with_curv) the curvatures A_i, B_i, in one pass over the pairs.
+def pair_workspace(npairs):
+    """Scratch array of `forces` for a pair list of npairs pairs (reused between calls)."""
+    return np.empty((GEO, npairs))
 
-    Stores per pair in geo what the force pass needs (columns of GEO), so that
-    H v = (w′/r) v + s e (e·v).
+
+@njit(cache=True)
+def _pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_grad, with_curv):
+    """ρ_i and (if with_grad) ∇ρ_i, (if with_curv) the curvatures A_i, B_i, in one pass
+    over the pairs.
+
+    Stores per pair p in geo[:, p] what the force pass needs (rows of GEO; a row per
+    quantity, so that a pass reads only the rows its terms use), so that
+    H v = (w′/r) v + s e (e·v); a pair beyond the range (r ≥ h: w and its derivatives
+    vanish) gets w′ = 0 and is skipped by the force pass.
     """
     n = masses.size
     rho = masses * kernels.derivatives(kid, 0.0, h)[0]
@@ -49,34 +53,40 @@ def _pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_curv):
     curv = np.zeros((n, 2))  # A = ρ_xx − ρ_yy, B = 2 ρ_xy
     lx, ly = box[0], box[1]
     ilx, ily = 1.0 / lx, 1.0 / ly
+    h2 = h * h
     for p in range(ii.size):
         i, j = ii[p], jj[p]
         x = pos[i, 0] - pos[j, 0]
         y = pos[i, 1] - pos[j, 1]
         x -= lx * np.floor(x * ilx + 0.5)  # minimum image
         y -= ly * np.floor(y * ily + 0.5)
-        r = np.sqrt(x * x + y * y)
+        r2 = x * x + y * y
+        if r2 >= h2:  # in the pair list's skin, out of range
+            geo[2, p] = 0.0
+            continue
+        r = np.sqrt(r2)
         w, w1, w2, w3 = kernels.derivatives(kid, r, h)
         ir = 1.0 / r
         ex, ey = x * ir, y * ir
         t = w1 * ir
         s = w2 - t
-        geo[p, 0] = ex
-        geo[p, 1] = ey
-        geo[p, 2] = w1
-        geo[p, 3] = t
-        geo[p, 4] = s
+        geo[0, p] = ex
+        geo[1, p] = ey
+        geo[2, p] = w1
+        geo[3, p] = t
+        geo[4, p] = s
         mi, mj = masses[i], masses[j]
         rho[i] += mj * w
         rho[j] += mi * w
-        gx, gy = w1 * ex, w1 * ey
-        grad[i, 0] += mj * gx
-        grad[i, 1] += mj * gy
-        grad[j, 0] -= mi * gx
-        grad[j, 1] -= mi * gy
+        if with_grad:
+            gx, gy = w1 * ex, w1 * ey
+            grad[i, 0] += mj * gx
+            grad[i, 1] += mj * gy
+            grad[j, 0] -= mi * gx
+            grad[j, 1] -= mi * gy
         if with_curv:
-            geo[p, 5] = w3 - s * ir  # s′ = w‴ − w″/r + w′/r²
-            geo[p, 6] = ir
+            geo[5, p] = w3 - s * ir  # s′ = w‴ − w″/r + w′/r²
+            geo[6, p] = ir
             a, b = s * (ex * ex - ey * ey), s * 2.0 * ex * ey  # even in x: same at both ends
             curv[i, 0] += mj * a
             curv[i, 1] += mj * b
@@ -89,27 +99,31 @@ def _pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_curv):
 def forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, geo):
     """Write −∂Φ/∂r_i into `force` (N, 2); return the energies (Φ_ρ, Φ_∇ρ, Φ_∇∇ρ).
 
-    coeffs = (a_ρ, a_∇, a_c); geo: scratch of at least (len(ii), GEO), see `pair_workspace`.
+    coeffs = (a_ρ, a_∇, a_c); geo: scratch (GEO, ≥ len(ii)), see `pair_workspace`.
     """
     a_rho, a_grad, a_curv = coeffs[0], coeffs[1], coeffs[2]
-    rho, grad, curv = _pair_sums(pos, box, masses, ii, jj, kid, h, geo, a_curv != 0.0)
+    rho, grad, curv = _pair_sums(pos, box, masses, ii, jj, kid, h, geo, a_grad != 0.0,
+                                 a_curv != 0.0)
     drho = rho - rho0
     force[:] = 0.0
     for p in range(ii.size):
+        w1 = geo[2, p]
+        if w1 == 0.0:  # beyond the range
+            continue
         i, j = ii[p], jj[p]
-        ex, ey, w1 = geo[p, 0], geo[p, 1], geo[p, 2]
+        ex, ey = geo[0, p], geo[1, p]
         mi, mj = masses[i], masses[j]
         c = a_rho * (drho[i] * mj + drho[j] * mi) * w1
         fx, fy = c * ex, c * ey
         if a_grad != 0.0:
             vx = mj * grad[i, 0] - mi * grad[j, 0]
             vy = mj * grad[i, 1] - mi * grad[j, 1]
-            t, s = geo[p, 3], geo[p, 4]
+            t, s = geo[3, p], geo[4, p]
             sev = s * (ex * vx + ey * vy)
             fx += a_grad * (t * vx + sev * ex)
             fy += a_grad * (t * vy + sev * ey)
         if a_curv != 0.0:
-            s, ds, ir = geo[p, 4], geo[p, 5], geo[p, 6]
+            s, ds, ir = geo[4, p], geo[5, p], geo[6, p]
             c2, s2 = ex * ex - ey * ey, 2.0 * ex * ey
             pa = mj * curv[i, 0] + mi * curv[j, 0]
             qb = mj * curv[i, 1] + mi * curv[j, 1]
@@ -128,4 +142,5 @@ def forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, geo):
 @njit(cache=True)
 def density(pos, box, masses, ii, jj, kid, h):
     """Site densities ρ_i = Σ_j m_j w(r_ij), self term included."""
-    return _pair_sums(pos, box, masses, ii, jj, kid, h, np.empty((ii.size, GEO)), False)[0]
+    return _pair_sums(pos, box, masses, ii, jj, kid, h, np.empty((GEO, ii.size)), False,
+                      False)[0]
