@@ -11,7 +11,7 @@ what it costs per particle.
 import numpy as np
 import xarray as xr
 
-from spamcore import dynamics, kernels, lattices, neighbours, potentials, system, timing
+from spamcore import dynamics, io, kernels, lattices, neighbours, potentials, system, timing
 
 
 def neighbours_in_range(lattice, h):
@@ -63,8 +63,7 @@ def study(sums, cost_h, cost_lattice, cost_cells, coefficients):
                        "evaluation (single thread)", "us"),
         "cost_neighbours": ("sites within h of the cost lattice", "1"),
     }
-    for k, (long_name, units) in attrs.items():
-        ds[k].attrs.update(long_name=long_name, units=units)
+    io.describe(ds, attrs)
     ds["h"].attrs.update(long_name="range of the weight function", units="l")
     ds["cost_h"].attrs.update(long_name="range of the cost measurements", units="l")
     ds.attrs.update(cost_lattice=cost_lattice, cost_cells_x=int(cost_cells[0]),

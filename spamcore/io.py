@@ -38,6 +38,12 @@ def atomic_write_text(path, text):
         Path(tmp).write_text(text)
 
 
+def describe(ds, attributes):
+    """Set `long_name` and `units` of each variable or coordinate: {name: (long_name, units)}."""
+    for name, (long_name, units) in attributes.items():
+        ds[name].attrs.update(long_name=long_name, units=units)
+
+
 def write_dataset(ds, path):
     """Write an xarray Dataset to netCDF atomically."""
     with atomic_path(path) as tmp:

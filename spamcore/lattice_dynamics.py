@@ -15,7 +15,7 @@ J(k)_{s,t} = Σ_{j ∈ t} (δ_st − e^{ik·(r_j − r_s)}) β(r_s − r_j).
 
 import numpy as np
 
-from spamcore import kernels, lattices, neighbours
+from spamcore import io, kernels, lattices, neighbours
 
 RESIDUALS = 5  # density, gradient x, gradient y, A, B
 
@@ -245,8 +245,7 @@ def sweep(lattice_names, potentials, h_values, cells, kernel, dispersion_h,
         "low_k_exponent": ("p of omega ~ k^p of the acoustic branches near Gamma "
                            "(1 sound, 2 soft, NaN zero)", "1"),
     }
-    for name, (long_name, units) in attrs.items():
-        ds[name].attrs.update(long_name=long_name, units=units)
+    io.describe(ds, attrs)
     ds["h"].attrs.update(long_name="range of the weight function", units="l")
     for label in labels:
         for lat in lattice_names:

@@ -17,7 +17,7 @@ import numpy as np
 import xarray as xr
 from numba import njit
 
-from spamcore import kernels, lattices, neighbours
+from spamcore import io, kernels, lattices, neighbours
 
 QUANTITIES = ("density", "kappa_einstein", "C11", "C12", "C44", "bulk_modulus")
 
@@ -117,8 +117,7 @@ def sweep(kernel_names, lattice_names, h_values, mass=1.0):
         np.array([mass**2 * kernels.integrated_einstein_constant(k, h_values)
                   for k in kernel_names]),
     )
-    for name, (long_name, units) in ATTRIBUTES.items():
-        ds[name].attrs.update(long_name=long_name, units=units)
+    io.describe(ds, ATTRIBUTES)
     ds["h"].attrs.update(long_name="range of the weight function", units="l")
     ds["kernel"].attrs["long_name"] = "weight function"
     ds["lattice"].attrs["long_name"] = "lattice (number density 1)"

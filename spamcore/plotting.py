@@ -259,7 +259,8 @@ INTEGRATOR_STYLE = {"rk4": ("tab:blue", "o"), "verlet": ("tab:orange", "s"),
 
 def fig10_accuracy_vs_cost(ds):
     """Energy and position error against wall-clock cost for each integrator's dt sweep,
-    the Pareto front (dashed) and the paper's choice (star); one column per scene."""
+    the Pareto front (dashed) and the paper's choice (star); one column per scene.  A run
+    that blew up is an x at the top, at its cost."""
     from spamcore.timestep import PAPER_CHOICE, pareto_front
 
     with plt.rc_context(STYLE):
@@ -278,6 +279,10 @@ def fig10_accuracy_vs_cost(ds):
                 ax.loglog(cost.sel(scene=scene, integrator=integ),
                           ds[var].sel(scene=scene, integrator=integ), marker=marker,
                           color=colour, markersize=4, label=str(integ))
+                blew_up = ~ds.stable.sel(scene=scene, integrator=integ).values
+                ax.plot(cost.sel(scene=scene, integrator=integ).values[blew_up],
+                        np.full(blew_up.sum(), 0.97), "x", color=colour, markersize=5,
+                        transform=ax.get_xaxis_transform())
             c = cost.sel(scene=scene).values.ravel()
             e = ds[var].sel(scene=scene).values.ravel()
             front = pareto_front(c, e)

@@ -9,7 +9,7 @@ skin of the pair list).
 import numpy as np
 import xarray as xr
 
-from spamcore import analysis, dynamics, lattices, potentials, system
+from spamcore import analysis, dynamics, io, lattices, potentials, system
 
 VARIABLES = {
     "position": ("particle position (unwrapped)", "l"),
@@ -108,9 +108,7 @@ def dataset(name, scene, start, potential, traj, thresholds, keep_positions=True
     )
     if keep_positions:
         ds["position"] = (("time", "particle", "dim"), traj.positions)
-    for var in ds.data_vars:
-        long_name, units = VARIABLES[var]
-        ds[var].attrs.update(long_name=long_name, units=units)
+    io.describe(ds, {var: VARIABLES[var] for var in ds.data_vars})
     ds["time"].attrs.update(long_name="simulated time", units="t")
     ds["threshold"].attrs.update(long_name="melting threshold on rms_bond_change / b",
                                  units="1")

@@ -9,7 +9,7 @@ NOT_RUN −2 (no MD at that map point).
 import numpy as np
 import xarray as xr
 
-from spamcore import elastic, lattice_dynamics
+from spamcore import elastic, io, lattice_dynamics
 
 STABLE, SOFT, UNSTABLE, NO_VERDICT, NOT_RUN = 2, 1, 0, -1, -2
 VERDICT_LABELS = {STABLE: "stable", SOFT: "soft / mixed", UNSTABLE: "unstable",
@@ -92,9 +92,7 @@ def _describe(ds):
         "melted_fraction": ("fraction of MD seeds that melted within the run", "1"),
         "max_energy_error": ("largest |E - E0|/|E0| of the MD seeds", "1"),
     }
-    for name in ds.data_vars:
-        long_name, units = attrs[name]
-        ds[name].attrs.update(long_name=long_name, units=units)
+    io.describe(ds, {name: attrs[name] for name in ds.data_vars})
     if "h" in ds.coords:
         ds["h"].attrs.update(long_name="range of the weight function", units="l")
 

@@ -19,7 +19,7 @@ import time
 import numpy as np
 import xarray as xr
 
-from spamcore import dynamics, lattice_dynamics, scenes
+from spamcore import dynamics, io, lattice_dynamics, scenes
 
 STABILITY_BOUNDARY = {"rk4": 2.0 * np.sqrt(2.0), "verlet": 2.0}  # largest stable ω dt
 PAPER_CHOICE = ("rk4", 0.05)  # the paper's integrator and time step
@@ -34,11 +34,6 @@ def largest_frequency(scene):
                                     scene["h"], (c["rho"], c["grad"], c.get("curv", 0.0)),
                                     scene["mass"])
     return float(np.sqrt(np.linalg.eigvalsh(hess).max() / scene["mass"]))
-
-
-def dt_estimate(scene, integrator):
-    """The Hessian estimate of the largest stable dt: STABILITY_BOUNDARY / ω_max."""
-    return STABILITY_BOUNDARY[integrator] / largest_frequency(scene)
 
 
 def run_is_stable(start, potential, integrator, dt, steps, blowup, skin=None):
@@ -133,8 +128,7 @@ def stability_sweep(scene, integrators, potentials, kernels, coefficients, steps
                     coords={"integrator": list(integrators), "potential": list(potentials),
                             "kernel": list(kernels)})
     ds["omega_max"] = (("potential", "kernel"), omega)
-    for k, (long_name, units) in STABILITY_ATTRIBUTES.items():
-        ds[k].attrs.update(long_name=long_name, units=units)
+    io.describe(ds, STABILITY_ATTRIBUTES)
     ds.attrs.update(lattice=scene["lattice"], cells_x=int(scene["cells"][0]),
                     cells_y=int(scene["cells"][1]), h=float(scene["h"]), steps=int(steps),
                     blowup=float(blowup), rtol=float(rtol),
@@ -215,8 +209,7 @@ def accuracy_vs_cost(scene_dict, integrators, dts, duration, frame_time, horizon
         "reference_error": ("rms difference of the reference at dt_ref and 2 dt_ref at the "
                             "horizon", "l"),
     }
-    for k, (long_name, units) in attrs.items():
-        ds[k].attrs.update(long_name=long_name, units=units)
+    io.describe(ds, attrs)
     ds["dt"].attrs.update(long_name="time step", units="t")
     ds.attrs.update(duration=float(duration), frame_time=float(frame_time),
                     horizon=float(horizon), reference_dt=float(reference_dt))

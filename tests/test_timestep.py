@@ -68,7 +68,7 @@ def test_hessian_estimate_of_a_lattice_matches_the_bisection():
     ratio = float((ds.dt_max_linear / ds.dt_estimate).squeeze())
     assert ratio == pytest.approx(1.0, abs=0.02)
     assert float(ds.dt_estimate.squeeze()) == pytest.approx(
-        timestep.dt_estimate(scene, "rk4"), rel=1e-12)
+        timestep.STABILITY_BOUNDARY["rk4"] / timestep.largest_frequency(scene), rel=1e-12)
     with pytest.raises(ValueError, match="stress-free"):
         timestep.largest_frequency({**scene, "rho0": 1.0})
 

@@ -214,8 +214,12 @@ def map_md_points():
 
 
 def core(*modules):
-    """Source files of the spamcore modules behind a rule (editing one reruns it)."""
-    return [workflow.source_path(f"../../spamcore/{m}.py") for m in modules]
+    """Source files of the spamcore modules behind a rule, with the output and provenance
+    modules every rule writes through (editing one reruns it)."""
+    return [
+        workflow.source_path(f"../../spamcore/{m}.py")
+        for m in dict.fromkeys([*modules, "io", "provenance"])
+    ]
 
 
 def log_path(name):
