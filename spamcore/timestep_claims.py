@@ -83,8 +83,9 @@ def cheapest_claim(ds, target):
                       for i in ds.integrator.values}
              for s in ds.scene.values}
     cheapest = {s: min(c, key=c.get) for s, c in costs.items()}
-    measured = {f"{s} {i}": f"{c:.3g} s per time unit" for s, per in costs.items()
-                for i, c in per.items()}
+    measured = {f"{s} {i}": f"{c:.3g} s per time unit" if np.isfinite(c) else
+                f"not reached for dt ≥ {ds.dt.values.min():g}"
+                for s, per in costs.items() for i, c in per.items()}
     measured.update({f"{s} cheapest": v for s, v in cheapest.items()})
     return Claim("cheapest_at_required_accuracy",
                  f"The paper's integrator ({PAPER_CHOICE[0]}) is the cheapest way to keep the "
