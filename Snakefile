@@ -2,9 +2,6 @@
 # Run `snakemake --cores 2`; the configuration is config/config.yaml (schema: config/schema.yaml).
 
 
-configfile: "config/config.yaml"
-
-
 include: "workflow/rules/common.smk"
 include: "workflow/rules/lattice_sums.smk"
 include: "workflow/rules/md.smk"

@@ -107,12 +107,13 @@ def md_scene(template, lattice, potential, a_curv, cells, seed):
 
 def md_point(template, lattice, potential, a_curv, cell_label, cells, seeds, threshold,
              log=None):
-    """Dataset over seed: melting_time and max_energy_error of the map point's MD runs
-    (each stops once melted), with md_verdict.  A run that blows up is recorded with an
-    infinite energy error (no verdict), not raised."""
+    """Dataset over seed: melting_time, max_energy_error and blow_up_step of the map point's
+    MD runs (each stops once melted), with md_verdict.  A run that blows up is recorded (its
+    step, an infinite energy error: an unstable integration, no verdict on the lattice), not
+    raised."""
     from spamcore import dynamics, scenes
 
-    times, errors = [], []
+    times, errors, blew_up = [], [], []
     for seed in seeds:
         scene = md_scene(template, lattice, potential, a_curv, cells, seed)
         try:
@@ -120,14 +121,19 @@ def md_point(template, lattice, potential, a_curv, cell_label, cells, seeds, thr
                             stop_threshold=threshold, keep_positions=False)
             times.append(float(ds.melting_time[0]))
             errors.append(float(np.abs(ds.energy_error).max()))
-        except dynamics.BlowUp:
+            blew_up.append(0)
+        except dynamics.BlowUp as err:
             times.append(float("nan"))
             errors.append(float("inf"))
+            blew_up.append(int(err.step))
         if log is not None:
-            log(seed, times[-1], errors[-1])
+            log(seed, times[-1], errors[-1], blew_up[-1])
     duration = template["steps"] * template["dt"]
-    out = xr.Dataset({"melting_time": ("seed", times), "max_energy_error": ("seed", errors)},
+    out = xr.Dataset({"melting_time": ("seed", times), "max_energy_error": ("seed", errors),
+                      "blow_up_step": ("seed", blew_up)},
                      coords={"seed": list(seeds)})
+    out["blow_up_step"].attrs.update(long_name="step at which the run blew up (0: it did not)",
+                                     units="1")
     out["melting_time"].attrs.update(long_name="first time rms_bond_change >= threshold b "
                                      "(NaN: never within the run)", units="t")
     out["max_energy_error"].attrs.update(long_name="largest |E - E0|/|E0| of the run",

@@ -81,3 +81,17 @@ def test_energy_jumps_are_found_at_pair_crossings():
     assert ds.crossing.sel(kernel="lucy").any()
     by_id = {c.id: c for c in conservation.claims(ds)}
     assert by_id["lucy_jumps_at_range"].passed
+
+
+def test_md_point_records_a_blow_up_instead_of_raising():
+    template = {"lattice": "hexagonal", "cells": [4, 3], "kernel": "smooth", "h": 3.0,
+                "mass": 1.0, "coefficients": {"rho": 1.0, "grad": 1.0}, "rho0": None,
+                "integrator": "verlet", "dt": 20.0, "steps": 200, "stride": 100, "seed": 1,
+                "displacement_rms": 0.02, "skin": 0.3}
+    ds = stability.md_point(template, "hexagonal", "rho_grad", 0.0, "odd", [4, 3], [1, 2], 1.0)
+    assert (ds.blow_up_step > 0).all() and (ds.blow_up_step <= 200).all()
+    assert np.isinf(ds.max_energy_error).all()
+    assert ds.attrs["md_verdict"] == stability.NO_VERDICT
+    fine = stability.md_point({**template, "dt": 0.05}, "hexagonal", "rho_grad", 0.0, "odd",
+                              [4, 3], [1], 1.0)
+    assert int(fine.blow_up_step[0]) == 0

@@ -145,11 +145,8 @@ def test_bad_config_is_refused_naming_the_key(workdir, case):
         node = node[k]
     node[keys[-1]] = value
     write_config(workdir, config)
-    result = snakemake(workdir, "--dry-run", check=False)
-    assert result.returncode != 0
-    lines = [ln for ln in (result.stdout + result.stderr).splitlines() if "config error" in ln]
-    assert lines, result.stderr
-    assert f"'{named}'" in lines[0]
+    line = _refusal(snakemake(workdir, "--dry-run", check=False))
+    assert f"'{named}'" in line
     assert not (workdir / "results").exists()
 
 
@@ -186,6 +183,60 @@ def test_md_reports_and_melting_table(tiny_run):
                                                   "threshold": 3}
     assert "| fig4 | 4x3 | 48 |" in (tiny_run / "results/reports/melting_times.md").read_text()
     assert "| fig4_trajectories |" in (tiny_run / "results/reports/validation.md").read_text()
+
+
+def _refusal(result):
+    assert result.returncode != 0
+    lines = [ln for ln in (result.stdout + result.stderr).splitlines() if "config error" in ln]
+    assert lines, result.stderr
+    return lines[0]
+
+
+def test_yaml_syntax_error_is_refused_naming_the_line(workdir):
+    (workdir / "config/config.yaml").write_text("lattice_sums:\n  kernels: [lucy, smooth\n"
+                                                "  mass: 1\n")
+    line = _refusal(snakemake(workdir, "--dry-run", check=False))
+    assert "'config/config.yaml' line 3, column" in line and "not valid YAML" in line
+    assert not (workdir / "results").exists()
+
+
+def test_missing_config_file_is_refused(workdir):
+    (workdir / "config/config.yaml").unlink()
+    line = _refusal(snakemake(workdir, "--dry-run", check=False))
+    assert "'config/config.yaml': no such file" in line
+
+
+def _snapshot(folder):
+    return {p: (p.stat().st_mtime_ns, p.read_bytes()) for p in sorted(folder.rglob("*"))
+            if p.is_file()}
+
+
+def test_refused_run_leaves_earlier_results_untouched(tiny_run):
+    before = _snapshot(tiny_run / "results")
+    config_file = tiny_run / "config/config.yaml"
+    good = config_file.read_text()
+    config = copy.deepcopy(TINY_CONFIG)
+    config["scenes"]["fig4"]["dt"] = -0.05
+    try:
+        write_config(tiny_run, config)
+        assert "'scenes.fig4.dt'" in _refusal(snakemake(tiny_run, check=False))
+    finally:
+        config_file.write_text(good)
+    assert _snapshot(tiny_run / "results") == before
+
+
+def test_a_scene_that_blows_up_stops_with_its_step_and_writes_nothing(workdir):
+    config = copy.deepcopy(TINY_CONFIG)
+    config["scenes"]["fig4"]["dt"] = 20.0  # far beyond RK4's limit 2√2/ω_max ≈ 4.3
+    write_config(workdir, config)
+    result = snakemake(workdir, "results/data/md/fig4.nc", check=False)
+    assert result.returncode != 0
+    log = (workdir / "logs/md/fig4.log").read_text()
+    message = re.search(r"scene fig4: blow-up at step (\d+): (.+)", log)
+    assert message and 1 <= int(message.group(1)) <= 400, log
+    assert "energy" in message.group(2) or "non-finite" in message.group(2)
+    assert not (workdir / "results/data/md/fig4.nc").exists()
+    assert not list((workdir / "results").rglob("*.nc.*"))  # no temporary left behind
 
 
 def test_lattice_dynamics_outputs(tiny_run):

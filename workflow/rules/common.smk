@@ -10,6 +10,7 @@ from snakemake.utils import validate
 from spamcore import lattices
 
 SCHEMA = workflow.source_path("../../config/schema.yaml")
+CONFIG_FILE = "config/config.yaml"
 LATTICE_FIGURES = ["fig1_density", "fig2_einstein", "fig3_bulk_modulus"]
 
 
@@ -29,6 +30,26 @@ def config_error(error):
 def refuse(message):
     """Stop before any job runs, with a one-line message."""
     sys.exit(message)
+
+
+def check_yaml(path):
+    """Refuse a config file that is missing or not valid YAML, naming the line and column."""
+    try:
+        with open(path) as f:
+            yaml.safe_load(f)
+    except FileNotFoundError:
+        refuse(f"config error at '{path}': no such file")
+    except yaml.YAMLError as err:
+        mark = getattr(err, "problem_mark", None)
+        where = f" line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        problem = getattr(err, "problem", None) or str(err).splitlines()[0]
+        refuse(f"config error at '{path}'{where}: not valid YAML ({problem})")
+
+
+check_yaml(CONFIG_FILE)
+
+
+configfile: CONFIG_FILE
 
 
 def check_config(config):

@@ -9,8 +9,9 @@ def main(output, lattice, potential, a_curv, cell_label, cells, template, seeds,
          rule="stability_md", log=None):
     logger = setup_logging(log)
     ds = stability.md_point(template, lattice, potential, a_curv, cell_label, cells, seeds,
-                            threshold, log=lambda seed, t, e: logger.info(
-                                "seed %d: melting time %s, max energy error %.3g", seed, t, e))
+                            threshold, log=lambda seed, t, e, blown: logger.info(
+                                "seed %d: melting time %s, max energy error %.3g%s", seed, t,
+                                e, f", blew up at step {blown}" if blown else ""))
     ds.attrs.update(provenance.provenance({**template, "seeds": list(seeds)}, rule))
     io.write_dataset(ds, output)
     logger.info("verdict %s -> %s", stability.VERDICT_LABELS[ds.attrs["md_verdict"]], output)
