@@ -96,9 +96,10 @@ def simulate(system, potential, integrator, dt, steps, stride, skin=None, blowup
     skin: Verlet skin of the pair list (default 0.1 h).  blowup: the run stops when
     |E − E0| > blowup × max(|E0|, E_FLOOR) or E is not finite; then `BlowUp` is raised (or,
     with raise_on_blowup=False, the frames so far are returned with the status).
-    progress(steps_done, frames) is called after each frame (frames: list of (step,
-    positions, velocities, kinetic, potential energies)); when it returns True the run stops
-    there with status "stopped early".
+    progress(steps_done, frames) is called after each frame, and at least every tenth of the
+    run (see `progress_chunk`; frames: list of (step, positions, velocities, kinetic,
+    potential energies), ending with the current state); when it returns True the run stops
+    there with status "stopped early", the current state its last frame.
     """
     if dt <= 0 or steps < 0 or stride < 1 or (steps and steps % stride):
         raise ValueError(f"need dt > 0, steps ≥ 0 and a stride ≥ 1 dividing steps; got "
@@ -124,22 +125,35 @@ def simulate(system, potential, integrator, dt, steps, stride, skin=None, blowup
 
     frames = [(0, pos.copy(), vel.copy(), kinetic, energies)]
     rebuilds, status, failed = 1, integrators.OK, None
-    for done in range(stride, steps + 1, stride):
+    chunk = stride if progress is None else progress_chunk(stride, steps)
+    for done in range(chunk, steps + 1, chunk):
         status, n, ii, jj, energies, kinetic, nb = integrators.advance(
-            pos, vel, force, masses, box, kid, h, coeffs, rho0, integ, float(dt), stride,
+            pos, vel, force, masses, box, kid, h, coeffs, rho0, integ, float(dt), chunk,
             ii, jj, ref, skin, e_start, float(blowup), E_FLOOR)
         rebuilds += nb
         if status != integrators.OK:
-            failed = done - stride + n
+            failed = done - chunk + n
             break
-        frames.append((done, pos.copy(), vel.copy(), kinetic, energies))
-        if progress is not None and progress(done, frames):
+        current = (done, pos.copy(), vel.copy(), kinetic, energies)
+        if done % stride == 0:
+            frames.append(current)
+        if progress is not None and progress(done, frames if done % stride == 0
+                                             else [*frames, current]):
+            if done % stride:
+                frames.append(current)  # the state at which the run stopped
             status = STOPPED
             break
     traj = _trajectory(frames, dt, STATUS[status], failed, rebuilds)
     if failed is not None and raise_on_blowup:
         raise BlowUp(failed, traj.status, traj)
     return traj
+
+
+def progress_chunk(stride, steps, parts=10):
+    """Steps between progress calls: the largest divisor of stride that is at most
+    steps / parts, so that progress is reported at least every 1/parts of the run."""
+    limit = max(1, steps // parts)
+    return max(d for d in range(1, min(stride, limit) + 1) if stride % d == 0)
 
 
 def _trajectory(frames, dt, status, failed, rebuilds):

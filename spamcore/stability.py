@@ -106,11 +106,11 @@ def md_scene(template, lattice, potential, a_curv, cells, seed):
 
 
 def md_point(template, lattice, potential, a_curv, cell_label, cells, seeds, threshold,
-             log=None):
+             log=None, progress=None):
     """Dataset over seed: melting_time, max_energy_error and blow_up_step of the map point's
     MD runs (each stops once melted), with md_verdict.  A run that blows up is recorded (its
     step, an infinite energy error: an unstable integration, no verdict on the lattice), not
-    raised."""
+    raised.  progress(seed, scene), if given, makes the `log` callback of each run."""
     from spamcore import dynamics, scenes
 
     times, errors, blew_up = [], [], []
@@ -118,7 +118,8 @@ def md_point(template, lattice, potential, a_curv, cell_label, cells, seeds, thr
         scene = md_scene(template, lattice, potential, a_curv, cells, seed)
         try:
             ds = scenes.run(f"map_{lattice}_{potential}", scene, [threshold],
-                            stop_threshold=threshold, keep_positions=False)
+                            stop_threshold=threshold, keep_positions=False,
+                            log=None if progress is None else progress(seed, scene))
             times.append(float(ds.melting_time[0]))
             errors.append(float(np.abs(ds.energy_error).max()))
             blew_up.append(0)

@@ -126,3 +126,19 @@ def test_diagnostics():
     assert np.isnan(analysis.melting_time(np.arange(3.0), [0, 0.05, 0.02], 1.0, 0.1))
     t = np.linspace(0, 10, 50)
     assert analysis.energy_error_growth(t, 1e-6 * t**1.5) == pytest.approx(1.5, abs=1e-9)
+
+
+def test_progress_is_reported_every_tenth_even_with_a_long_stride():
+    assert dynamics.progress_chunk(100, 40000) == 100
+    assert dynamics.progress_chunk(400, 400) == 40
+    assert dynamics.progress_chunk(7, 20) == 1
+    s, pot = _scene()
+    calls = []
+    traj = dynamics.simulate(s, pot, "rk4", 0.05, 400, 200,
+                             progress=lambda done, frames: calls.append(
+                                 (done, frames[-1][0])) or False)
+    assert [c[0] for c in calls] == list(range(40, 401, 40))
+    assert all(done == last for done, last in calls)  # the current state is the last frame
+    assert list(traj.times / 0.05) == [0, 200, 400]
+    reference = dynamics.simulate(s, pot, "rk4", 0.05, 400, 200)
+    np.testing.assert_array_equal(traj.positions, reference.positions)

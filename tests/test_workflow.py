@@ -2,8 +2,14 @@
 
 import copy
 import json
+import os
 import re
+import signal
+import subprocess
+import sys
+import time
 
+import numpy as np
 import pytest
 import xarray as xr
 from conftest import TINY_CONFIG, snakemake, write_config
@@ -237,6 +243,81 @@ def test_a_scene_that_blows_up_stops_with_its_step_and_writes_nothing(workdir):
     assert "energy" in message.group(2) or "non-finite" in message.group(2)
     assert not (workdir / "results/data/md/fig4.nc").exists()
     assert not list((workdir / "results").rglob("*.nc.*"))  # no temporary left behind
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
+def test_an_interrupted_scene_leaves_no_output_and_is_redone(workdir, sig):
+    """Ctrl-C (SIGINT to the process group) or SIGTERM mid-scene: no output, no temporary
+    file; the next run redoes exactly that job."""
+    config = copy.deepcopy(TINY_CONFIG)
+    config["scenes"]["fig5_long"].update(steps=2_000_000, stride=10_000)
+    write_config(workdir, config)
+    target = "results/data/md/fig5_long.nc"
+    run = subprocess.Popen([sys.executable, "-m", "snakemake", "--cores", "2", target],
+                           cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                           start_new_session=True)
+    log = workdir / "logs/md/fig5_long.log"
+    deadline = time.monotonic() + 120
+    while not (log.exists() and "steps (" in log.read_text()):
+        assert run.poll() is None and time.monotonic() < deadline, "the scene did not start"
+        time.sleep(0.2)
+    os.killpg(run.pid, sig)
+    run.wait(timeout=60)
+    assert run.returncode != 0
+    assert not (workdir / target).exists()
+    assert not [p for p in (workdir / "results").rglob("*") if p.is_file()]
+    out = snakemake(workdir, "--dry-run", target).stdout
+    assert _jobs(out) == ["md_scene"]
+    assert re.findall(r"^\s+output: (.*)$", out, re.M) == [target]
+
+
+WALL_CLOCK = {"seconds_per_time_unit", "force_cost"}  # measured times, not results
+
+
+def test_a_rerun_elsewhere_gives_bitwise_identical_datasets(tiny_run, workdir):
+    snakemake(workdir)
+    paths = sorted((tiny_run / "results/data").rglob("*.nc"))
+    assert len(paths) > 30
+    for path in paths:
+        with xr.open_dataset(path) as a, xr.open_dataset(
+                workdir / path.relative_to(tiny_run)) as b:
+            assert set(a.variables) == set(b.variables), path
+            for name in a.variables:
+                if name in WALL_CLOCK:
+                    assert a[name].shape == b[name].shape
+                else:
+                    np.testing.assert_array_equal(a[name].values, b[name].values,
+                                                  err_msg=f"{path.name}: {name}")
+
+
+PROVENANCE = ("spamcore_version", "git_commit", "git_dirty", "config", "snakemake_rule")
+
+
+def test_every_output_carries_its_provenance(tiny_run):
+    for path in sorted((tiny_run / "results/data").rglob("*.nc")):
+        with xr.open_dataset(path) as ds:
+            missing = [k for k in PROVENANCE if k not in ds.attrs]
+            assert not missing, (path, missing)
+            json.loads(ds.attrs["config"])
+    from PIL import Image
+
+    for path in sorted((tiny_run / "results/figures").glob("*.png")):
+        text = Image.open(path).text.get("Description", "")
+        assert all(k in text for k in PROVENANCE), path
+    for path in sorted((tiny_run / "results/reports").glob("*.json")):
+        report = json.loads(path.read_text())
+        assert all(k in report["provenance"] for k in PROVENANCE), path
+    summary = (tiny_run / "results/reports/validation.md").read_text()
+    assert summary.count("## Provenance") == 1
+
+
+def test_md_rules_log_progress_every_tenth_of_a_run(tiny_run):
+    logs = [tiny_run / "logs/md/fig4.log",
+            next((tiny_run / "logs/stability_md").rglob("*.log"))]
+    for log in logs:
+        lines = [ln for ln in log.read_text().splitlines() if " steps (" in ln]
+        assert len(lines) >= 10, log
+        assert all(re.search(r"t = \S+, energy error \S+, ETA \d+ s", ln) for ln in lines)
 
 
 def test_lattice_dynamics_outputs(tiny_run):

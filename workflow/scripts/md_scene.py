@@ -5,30 +5,9 @@ threshold: it exists only for the melting-time table.  A run that blows up write
 fails with the scene, the step and the cause.
 """
 
-import time
-
-from script_support import setup_logging
+from script_support import progress_logger, setup_logging
 
 from spamcore import dynamics, io, provenance, scenes
-
-
-def progress_logger(logger, name, scene):
-    """log(steps_done, frames): steps, simulated time, energy error and an ETA."""
-    start = time.perf_counter()
-    e0 = frames_energy = None
-
-    def log(done, frames):
-        nonlocal e0, frames_energy
-        frames_energy = frames[-1][3] + sum(frames[-1][4])
-        if e0 is None:
-            e0 = frames[0][3] + sum(frames[0][4])
-        elapsed = time.perf_counter() - start
-        eta = elapsed * (scene["steps"] - done) / done
-        logger.info("%s: %d/%d steps (%.0f%%), t = %.6g, energy error %.3e, ETA %.0f s",
-                    name, done, scene["steps"], 100 * done / scene["steps"],
-                    done * scene["dt"], (frames_energy - e0) / abs(e0), eta)
-
-    return log
 
 
 def main(output, name, scene, thresholds, replica=False, rule="md_scene", log=None):

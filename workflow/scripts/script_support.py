@@ -3,6 +3,7 @@
 import json
 import logging
 import sys
+import time
 
 import numpy as np
 import xarray as xr
@@ -17,6 +18,25 @@ def setup_logging(log_path=None):
                         format="%(asctime)s %(levelname)s %(name)s: %(message)s", **kwargs)
     logging.captureWarnings(True)
     return logging.getLogger("spamcore.workflow")
+
+
+def progress_logger(logger, name, scene):
+    """log(steps_done, frames): steps, simulated time, energy error and an ETA."""
+    start = time.perf_counter()
+    e0 = frames_energy = None
+
+    def log(done, frames):
+        nonlocal e0, frames_energy
+        frames_energy = frames[-1][3] + sum(frames[-1][4])
+        if e0 is None:
+            e0 = frames[0][3] + sum(frames[0][4])
+        elapsed = time.perf_counter() - start
+        eta = elapsed * (scene["steps"] - done) / done
+        logger.info("%s: %d/%d steps (%.0f%%), t = %.6g, energy error %.3e, ETA %.0f s",
+                    name, done, scene["steps"], 100 * done / scene["steps"],
+                    done * scene["dt"], (frames_energy - e0) / abs(e0), eta)
+
+    return log
 
 
 def h_grid(section):

@@ -1,6 +1,6 @@
 """MD runs (all seeds) of one point of the stability map; each stops once melted."""
 
-from script_support import setup_logging
+from script_support import progress_logger, setup_logging
 
 from spamcore import io, provenance, stability
 
@@ -11,7 +11,9 @@ def main(output, lattice, potential, a_curv, cell_label, cells, template, seeds,
     ds = stability.md_point(template, lattice, potential, a_curv, cell_label, cells, seeds,
                             threshold, log=lambda seed, t, e, blown: logger.info(
                                 "seed %d: melting time %s, max energy error %.3g%s", seed, t,
-                                e, f", blew up at step {blown}" if blown else ""))
+                                e, f", blew up at step {blown}" if blown else ""),
+                            progress=lambda seed, scene: progress_logger(
+                                logger, f"{lattice}/{potential}/seed {seed}", scene))
     ds.attrs.update(provenance.provenance({**template, "seeds": list(seeds)}, rule))
     io.write_dataset(ds, output)
     logger.info("verdict %s -> %s", stability.VERDICT_LABELS[ds.attrs["md_verdict"]], output)
