@@ -157,3 +157,51 @@ def html_table(reports, title):
         f"<style>{style}</style></head><body><h3>{escape(title)}</h3>"
         f"<table><tr>{head}</tr>{body}</table></body></html>\n"
     )
+
+
+def _rst(text, limit=400):
+    """One line of plain text, shortened to `limit` characters, safe inside reStructuredText."""
+    text = " ".join(str(text).split())
+    if len(text) > limit:
+        text = text[:limit - 1] + "…"
+    for char in "\\*`_|[]":
+        text = text.replace(char, "\\" + char)
+    return text
+
+
+class CaptionEntries:
+    """The validation entries of a figure, for its caption in the Snakemake report.
+
+    The report JSON is read when the caption is rendered (`snakemake --report`, after the
+    run), not when the job runs; as a rule parameter the object is no rerun trigger.
+    """
+
+    def __init__(self, *paths):
+        self.paths = [str(p) for p in paths]
+
+    def __repr__(self):
+        return f"CaptionEntries({', '.join(map(repr, self.paths))})"
+
+    def claims(self):
+        """The claims of every report JSON that exists."""
+        out = []
+        for path in self.paths:
+            try:
+                with open(path) as f:
+                    out += json.load(f)["claims"]
+            except FileNotFoundError:
+                continue
+        return out
+
+    def rst(self):
+        """The entries as a reStructuredText list: status, claim, measured, expected."""
+        claims = self.claims()
+        if not claims:
+            return "No validation entry checks this figure."
+        passed = sum(c["status"] == PASS for c in claims)
+        lines = [f"**Validation**: {passed} of {len(claims)} claims pass "
+                 f"({_rst(', '.join(self.paths))}).", ""]
+        lines += [f"- **{c['status']}** — {_rst(c['claim'], 200)}: measured "
+                  f"{_rst(_measured(c))}; expected {_rst(c['expected'], 200)} "
+                  f"({_rst(c['tolerance'], 100)})" for c in claims]
+        return "\n".join(lines) + "\n"

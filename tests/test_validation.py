@@ -68,3 +68,21 @@ def test_the_explanation_of_a_disagreement_is_in_the_table():
                              {"why": "soft shear"})
     text, counts = validation.markdown_table([validation.report("fig7", [claim], {})])
     assert "why: soft shear" in text and counts["fail"] == 1
+
+
+def test_caption_entries_read_the_report_when_rendered(tmp_path):
+    from docutils.core import publish_parts
+
+    path = tmp_path / "fig.json"
+    entries = validation.CaptionEntries(path)
+    assert entries.rst() == "No validation entry checks this figure."
+    claims = [validation.Claim("a", "ρ_i *ordered* | sq_", "x > y", {"h=2": 1.5, "why": "`x`"},
+                               "exact", True),
+              validation.Claim("b", "second", "3", 2.0, "10 %", False)]
+    validation.write_report(path, "fig", claims, {})
+    text = entries.rst()
+    assert "1 of 2 claims pass" in text
+    assert "**pass**" in text and "**fail**" in text and "h=2: 1.5" in text
+    html = publish_parts(text, writer="html", settings_overrides={"halt_level": 2})["body"]
+    assert "<strong>pass</strong> — ρ_i *ordered* | sq_: measured h=2: 1.5" in html
+    assert repr(entries) == f"CaptionEntries({str(path)!r})"

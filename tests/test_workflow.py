@@ -390,3 +390,8 @@ def test_browsable_report(tiny_run):
     html = (tiny_run / "results/report.html").read_text()
     for figure in FIGURES:
         assert f"{figure}.png" in html and f"{figure}.html" in html
+    # captions list the validation entries with their numbers, read from the report JSON
+    fig1 = json.loads((tiny_run / "results/reports/fig1_density.json").read_text())
+    passed = sum(c["status"] == "pass" for c in fig1["claims"])
+    assert f"{passed} of {len(fig1['claims'])} claims pass" in html
+    assert html.count("claims pass") >= 12

@@ -8,6 +8,7 @@ import yaml
 from snakemake.utils import validate
 
 from spamcore import lattices
+from spamcore.validation import CaptionEntries
 
 SCHEMA = workflow.source_path("../../config/schema.yaml")
 CONFIG_FILE = "config/config.yaml"
@@ -241,6 +242,12 @@ def core(*modules):
         workflow.source_path(f"../../spamcore/{m}.py")
         for m in dict.fromkeys([*modules, "io", "provenance"])
     ]
+
+
+def caption_entries(report):
+    """Param of a plot rule: the validation entries of results/reports/<report>.json (a
+    pattern of the rule's wildcards), which its report caption lists."""
+    return lambda w: CaptionEntries(f"results/reports/{report.format(**w)}.json")
 
 
 def log_path(name):

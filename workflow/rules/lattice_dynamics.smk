@@ -57,6 +57,7 @@ rule plot_phonons:
     conda:
         "../envs/spamcore.yaml"
     params:
+        validation=caption_entries("fig6_phonons"),
         figure="fig6_phonons",
     script:
         "../scripts/plot_figure.py"
@@ -126,6 +127,7 @@ rule plot_energy_conservation:
     conda:
         "../envs/spamcore.yaml"
     params:
+        validation=caption_entries("fig9_energy_conservation"),
         figure="fig9_energy_conservation",
     script:
         "../scripts/plot_figure.py"

@@ -40,6 +40,7 @@ rule plot_lattice_sums:
     conda:
         "../envs/spamcore.yaml"
     params:
+        validation=caption_entries("{figure}"),
         figure=lambda w: w.figure,
     script:
         "../scripts/plot_figure.py"

@@ -91,6 +91,7 @@ rule plot_trajectories:
     conda:
         "../envs/spamcore.yaml"
     params:
+        validation=caption_entries("{scene}_trajectories"),
         threshold=config["melting"]["threshold"],
     script:
         "../scripts/plot_trajectories.py"
@@ -167,6 +168,7 @@ rule plot_curvature_md:
     conda:
         "../envs/spamcore.yaml"
     params:
+        validation=caption_entries("fig8_curvature_md"),
         threshold=config["melting"]["threshold"],
     script:
         "../scripts/plot_curvature_md.py"

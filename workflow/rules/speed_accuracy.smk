@@ -89,6 +89,7 @@ rule plot_speed_accuracy:
     conda:
         "../envs/spamcore.yaml"
     params:
+        validation=caption_entries("{figure}"),
         figure=lambda w: w.figure,
     script:
         "../scripts/plot_figure.py"

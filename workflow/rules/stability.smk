@@ -93,6 +93,7 @@ rule plot_stability_map:
     conda:
         "../envs/spamcore.yaml"
     params:
+        validation=caption_entries("fig7_stability_map"),
         figure="fig7_stability_map",
     script:
         "../scripts/plot_figure.py"
