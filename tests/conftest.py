@@ -5,7 +5,9 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
+import xarray as xr
 import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -116,3 +118,23 @@ def tiny_run(tmp_path_factory):
     write_config(work, TINY_CONFIG)
     snakemake(work)
     return work
+
+
+WALL_CLOCK = {"seconds_per_time_unit", "force_cost"}  # measured times, not results
+
+
+def assert_same_datasets(reference, other):
+    """Every netCDF dataset under reference/results/data equals other's, bitwise (but for
+    the wall-clock measurements); returns how many were compared."""
+    paths = sorted((reference / "results/data").rglob("*.nc"))
+    for path in paths:
+        with xr.open_dataset(path) as a, xr.open_dataset(other / path.relative_to(reference)) \
+                as b:
+            assert set(a.variables) == set(b.variables), path
+            for name in a.variables:
+                if name in WALL_CLOCK:
+                    assert a[name].shape == b[name].shape
+                else:
+                    np.testing.assert_array_equal(a[name].values, b[name].values,
+                                                  err_msg=f"{path.name}: {name}")
+    return len(paths)

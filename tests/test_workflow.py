@@ -9,10 +9,9 @@ import subprocess
 import sys
 import time
 
-import numpy as np
 import pytest
 import xarray as xr
-from conftest import TINY_CONFIG, snakemake, write_config
+from conftest import TINY_CONFIG, assert_same_datasets, snakemake, write_config
 
 from spamcore import md_claims, paper_claims
 
@@ -271,23 +270,9 @@ def test_an_interrupted_scene_leaves_no_output_and_is_redone(workdir, sig):
     assert re.findall(r"^\s+output: (.*)$", out, re.M) == [target]
 
 
-WALL_CLOCK = {"seconds_per_time_unit", "force_cost"}  # measured times, not results
-
-
 def test_a_rerun_elsewhere_gives_bitwise_identical_datasets(tiny_run, workdir):
     snakemake(workdir)
-    paths = sorted((tiny_run / "results/data").rglob("*.nc"))
-    assert len(paths) > 30
-    for path in paths:
-        with xr.open_dataset(path) as a, xr.open_dataset(
-                workdir / path.relative_to(tiny_run)) as b:
-            assert set(a.variables) == set(b.variables), path
-            for name in a.variables:
-                if name in WALL_CLOCK:
-                    assert a[name].shape == b[name].shape
-                else:
-                    np.testing.assert_array_equal(a[name].values, b[name].values,
-                                                  err_msg=f"{path.name}: {name}")
+    assert assert_same_datasets(tiny_run, workdir) > 30
 
 
 PROVENANCE = ("spamcore_version", "git_commit", "git_dirty", "config", "snakemake_rule")
