@@ -74,8 +74,10 @@ def order_claims(ds):
     return out
 
 
-def cheapest_claim(ds, target):
-    """Is the paper's integrator the cheapest at the energy accuracy its runs need?"""
+def cheapest_claim(ds):
+    """Is the paper's integrator the cheapest at the energy accuracy its runs need
+    (the sweep's `required_energy_error` attribute)?"""
+    target = ds.attrs["required_energy_error"]
     costs = {str(s): {str(i): cost_at_accuracy(ds.dt.values,
                                                ds.seconds_per_time_unit.sel(integrator=i, scene=s),
                                                ds.energy_error.sel(integrator=i, scene=s),
@@ -95,5 +97,6 @@ def cheapest_claim(ds, target):
                  all(v == PAPER_CHOICE[0] for v in cheapest.values()))
 
 
-def accuracy_claims(ds, target):
-    return [*order_claims(ds), cheapest_claim(ds, target)]
+def accuracy_claims(ds):
+    """fig10: the energy-error orders and the cheapest integrator."""
+    return [*order_claims(ds), cheapest_claim(ds)]

@@ -152,5 +152,7 @@ rule validate_energy_conservation_study:
         benchmark_path("validate_fig9_energy_conservation")
     conda:
         "../envs/spamcore.yaml"
+    params:
+        figure="fig9_energy_conservation",
     script:
-        "../scripts/validate_energy_conservation_study.py"
+        "../scripts/validate_dataset.py"

@@ -118,8 +118,5 @@ rule validate_speed_accuracy:
         "../envs/spamcore.yaml"
     params:
         figure=lambda w: w.figure,
-        required_energy_error=config.get("accuracy_vs_cost", {}).get(
-            "required_energy_error"
-        ),
     script:
-        "../scripts/validate_speed_accuracy.py"
+        "../scripts/validate_dataset.py"

@@ -118,5 +118,7 @@ rule validate_stability_map:
         benchmark_path("validate_fig7_stability_map")
     conda:
         "../envs/spamcore.yaml"
+    params:
+        figure="fig7_stability_map",
     script:
-        "../scripts/validate_stability_map.py"
+        "../scripts/validate_dataset.py"

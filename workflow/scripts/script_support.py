@@ -23,18 +23,14 @@ def setup_logging(log_path=None):
 def progress_logger(logger, name, scene):
     """log(steps_done, frames): steps, simulated time, energy error and an ETA."""
     start = time.perf_counter()
-    e0 = frames_energy = None
 
     def log(done, frames):
-        nonlocal e0, frames_energy
-        frames_energy = frames[-1][3] + sum(frames[-1][4])
-        if e0 is None:
-            e0 = frames[0][3] + sum(frames[0][4])
+        e0, energy = (frames[k][3] + sum(frames[k][4]) for k in (0, -1))  # frame 0: t = 0
         elapsed = time.perf_counter() - start
         eta = elapsed * (scene["steps"] - done) / done
         logger.info("%s: %d/%d steps (%.0f%%), t = %.6g, energy error %.3e, ETA %.0f s",
                     name, done, scene["steps"], 100 * done / scene["steps"],
-                    done * scene["dt"], (frames_energy - e0) / abs(e0), eta)
+                    done * scene["dt"], (energy - e0) / abs(e0), eta)
 
     return log
 
