@@ -90,7 +90,7 @@ class Trajectory:
 
 
 def simulate(system, potential, integrator, dt, steps, stride, skin=None, blowup=1.0,
-             progress=None, raise_on_blowup=True):
+             progress=None, raise_on_blowup=True, friction=0.0):
     """Integrate `steps` steps of size dt, saving every `stride`-th step (and step 0).
 
     skin: Verlet skin of the pair list (default 0.1 h).  blowup: the run stops when
@@ -99,11 +99,12 @@ def simulate(system, potential, integrator, dt, steps, stride, skin=None, blowup
     progress(steps_done, frames) is called after each frame, and at least every tenth of the
     run (see `progress_chunk`; frames: list of (step, positions, velocities, kinetic,
     potential energies), ending with the current state); when it returns True the run stops
-    there with status "stopped early", the current state its last frame.
+    there with status "stopped early", the current state its last frame.  friction ζ ≥ 0
+    damps the velocities by e^{−ζ dt} every step (see `spamcore.integrators`).
     """
-    if dt <= 0 or steps < 0 or stride < 1 or (steps and steps % stride):
-        raise ValueError(f"need dt > 0, steps ≥ 0 and a stride ≥ 1 dividing steps; got "
-                         f"dt={dt}, steps={steps}, stride={stride}")
+    if dt <= 0 or steps < 0 or stride < 1 or (steps and steps % stride) or friction < 0:
+        raise ValueError(f"need dt > 0, steps ≥ 0, a stride ≥ 1 dividing steps and friction "
+                         f"≥ 0; got dt={dt}, steps={steps}, stride={stride}, friction={friction}")
     h = float(potential.h)
     box = np.asarray(system.box, dtype=np.float64)
     neighbours.check_box(box, h)
@@ -129,7 +130,7 @@ def simulate(system, potential, integrator, dt, steps, stride, skin=None, blowup
     for done in range(chunk, steps + 1, chunk):
         status, n, ii, jj, energies, kinetic, nb = integrators.advance(
             pos, vel, force, masses, box, kid, h, coeffs, rho0, integ, float(dt), chunk,
-            ii, jj, ref, skin, e_start, float(blowup), E_FLOOR)
+            ii, jj, ref, skin, e_start, float(blowup), E_FLOOR, float(friction))
         rebuilds += nb
         if status != integrators.OK:
             failed = done - chunk + n

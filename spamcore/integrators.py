@@ -6,6 +6,9 @@
   q += dt v_½, v += dt a(q_½) (two evaluations).  Its amplification factor on an oscillator,
   |1 + iωdt − (ωdt)²/2|² = 1 + (ωdt)⁴/4, exceeds 1 at every dt: no stable interval.
 
+With friction ζ > 0, every step ends with v ← v e^{−ζ dt} (light damping, split from the
+conservative step; ζ = 0 leaves the step untouched).
+
 Both move the total momentum only by round-off: every stage adds Σ_i F_i = 0 (pair forces).
 Forces come from `potentials.forces` over a pair list of cutoff h + skin, rebuilt when a
 particle may have moved more than half the skin since the last build.
@@ -105,8 +108,8 @@ def _rk2_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h, coeffs, r
 
 @njit(cache=True)
 def advance(pos, vel, force, masses, box, kid, h, coeffs, rho0, integrator, dt, nsteps,
-            ii, jj, ref, skin, e_start, blowup, e_floor):
-    """Advance `nsteps` steps in place (pos, vel, force, ref updated).
+            ii, jj, ref, skin, e_start, blowup, e_floor, friction=0.0):
+    """Advance `nsteps` steps in place (pos, vel, force, ref updated), damped by friction ζ.
 
     Returns (status, steps done, ii, jj, potential energies, kinetic energy, rebuilds).
     status is OK, NONFINITE or ENERGY_EXPLODED (|E − E_start| > blowup max(|E_start|,
@@ -120,6 +123,7 @@ def advance(pos, vel, force, masses, box, kid, h, coeffs, rho0, integrator, dt, 
     limit = blowup * max(abs(e_start), e_floor)
     geo = potentials.pair_workspace(ii.size)  # scratch of potentials.forces
     work = np.empty((5, pos.shape[0], 2))  # scratch of the RK4 stages
+    decay = np.exp(-friction * dt)
     for step in range(nsteps):
         if _needs_rebuild(pos, vel, ref, box, dt, skin):
             ii, jj = _pair_list(pos, box, h + skin)
@@ -135,6 +139,8 @@ def advance(pos, vel, force, masses, box, kid, h, coeffs, rho0, integrator, dt, 
         else:
             energies = _verlet_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h,
                                     coeffs, rho0, geo)
+        if friction > 0.0:
+            vel *= decay
         kinetic = 0.5 * np.sum(masses * (vel[:, 0] ** 2 + vel[:, 1] ** 2))
         total = kinetic + energies[0] + energies[1] + energies[2]
         if not np.isfinite(total):

@@ -64,6 +64,12 @@ def _pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_grad, with_curv):
         if r2 >= h2:  # in the pair list's skin, out of range
             geo[2, p] = 0.0
             continue
+        if r2 == 0.0:  # coincident: density only, no force (see `forces`)
+            w0 = kernels.derivatives(kid, 0.0, h)[0]
+            rho[i] += masses[j] * w0
+            rho[j] += masses[i] * w0
+            geo[2, p] = 0.0
+            continue
         r = np.sqrt(r2)
         w, w1, w2, w3 = kernels.derivatives(kid, r, h)
         ir = 1.0 / r
@@ -100,6 +106,10 @@ def forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, geo):
     """Write −∂Φ/∂r_i into `force` (N, 2); return the energies (Φ_ρ, Φ_∇ρ, Φ_∇∇ρ).
 
     coeffs = (a_ρ, a_∇, a_c); geo: scratch (GEO, ≥ len(ii)), see `pair_workspace`.
+    An exactly coincident pair (r = 0, which a minimiser can reach by symmetry when surface
+    particles pair up) adds its density but no force: w′(0) = 0 makes its Φ_ρ force vanish,
+    its Φ_∇∇ρ force has no limit there, and its Φ_∇ρ force a_∇ w″(0)(m_j∇ρ_i − m_i∇ρ_j) is
+    left out.
     """
     a_rho, a_grad, a_curv = coeffs[0], coeffs[1], coeffs[2]
     rho, grad, curv = _pair_sums(pos, box, masses, ii, jj, kid, h, geo, a_grad != 0.0,
