@@ -8,12 +8,50 @@ forces (the same cell list and numba kernels as the MD), stopped when the larges
 component falls below `ftol`.  The surface energy per unit length of one surface is
 
     γ = (E_slab − N e_bulk) / (2 L_x),   e_bulk = energy per particle of the periodic lattice.
+
+Drops: a patch of lattice (a square of cells, or the sites within a radius R) in a periodic box
+with a margin of empty space around it.  `drop_run` relaxes a patch, gives it random
+velocities and runs it with light damping (friction ζ), so that it explores shapes and settles
+into one; `shape_measures` says how round and how compact the cloud is.  `laplace_pressure`
+is the 2D Laplace check: a relaxed disc of radius R is compressed by its surface until the
+pressure inside, from the bulk equation of state, is Δp = γ/R.
 """
 
 import numpy as np
+import xarray as xr
 from scipy.optimize import minimize
+from scipy.spatial import ConvexHull
 
-from spamcore import dynamics, lattices
+from spamcore import dynamics, io, kernels, lattices, neighbours, system
+
+SURFACE_ATTRIBUTES = {
+    "surface_energy": ("surface energy per unit length gamma of the relaxed slab", "m2 l-5"),
+    "surface_energy_spread": ("highest minus lowest gamma over the relaxations' starts",
+                              "m2 l-5"),
+    "surface_energy_thick": ("gamma of the relaxed slab of twice the thickness", "m2 l-5"),
+    "residual_force": ("largest force component left after the lowest relaxation", "m2 l-5"),
+    "slab_particles": ("particles in the slab", "1"),
+    "h": ("range of the weight function", "l"),
+    "a_grad": ("coefficient a_grad of the gradient potential", "1"),
+}
+SHAPES = ("isoperimetric", "filling", "aspect", "clusters")  # see `shape_measures`
+DROP_ATTRIBUTES = {
+    "positions": ("particle positions (unwrapped)", "l"),
+    "isoperimetric": ("P^2 / (4 pi A) of the convex hull (1: a disc, 4/pi: a square)", "1"),
+    "filling": ("N / (n A) of the hull grown by half a bond (below 1: voids, strings)", "1"),
+    "aspect": ("sqrt(lambda_max / lambda_min) of the second-moment tensor", "1"),
+    "clusters": ("pieces connected by bonds shorter than 1.5 nearest-neighbour distances",
+                 "1"),
+    "kinetic_energy": ("kinetic energy per particle", "m2 l-4"),
+    "potential_energy": ("potential energy per particle", "m2 l-4"),
+    "drop_surface_energy": ("gamma of the drop scene's relaxed slab", "m2 l-5"),
+    "radius": ("disc radius R = sqrt(N / (pi n))", "l"),
+    "pressure_jump": ("pressure inside the relaxed disc (bulk equation of state)", "m2 l-6"),
+    "laplace_pressure": ("Laplace's 2D pressure jump gamma / R", "m2 l-6"),
+    "laplace_surface_energy": ("gamma of the Laplace scene's relaxed slab", "m2 l-5"),
+    "time": ("time", "t"),
+    "a_grad": ("coefficient a_grad of the gradient potential", "1"),
+}
 
 
 def slab(lattice, cells, gap):
@@ -54,12 +92,223 @@ def relax(positions, box, masses, potential, ftol=1e-9, max_iterations=20000):
     return x, sum(energies.values()), float(np.abs(force).max())
 
 
+def slab_cells(lattice, h, thickness):
+    """(nx, ny): the shortest periodic length beyond 2h, and rows at least thickness × h thick."""
+    return (lattices.cells_for_range(lattice, h)[0],
+            int(np.ceil(thickness * h / lattices.lattice(lattice).cell[1])))
+
+
+def surface_tension_sweep(lattice_names, kernel_names, h_values, a_grads, thickness,
+                          ftol=1e-9, starts=3, displacement_rms=0.05, mass=1.0):
+    """Dataset of γ over (lattice, kernel, h, a_grad) (see `surface_energy`), its spread over
+    the starts, and γ of a slab twice as thick."""
+    shape = (len(lattice_names), len(kernel_names), len(h_values), len(a_grads))
+    out = {name: np.zeros(shape) for name in ("surface_energy", "surface_energy_spread",
+                                              "residual_force", "surface_energy_thick",
+                                              "slab_particles")}
+    for index in np.ndindex(shape):
+        lat, kern, h, a = (v[k] for v, k in zip((lattice_names, kernel_names, h_values,
+                                                    a_grads), index, strict=True))
+        nx, ny = slab_cells(lat, h, thickness)
+        relaxed = [surface_energy(lat, kern, h, a, (nx, rows), ftol=ftol, starts=starts,
+                                  displacement_rms=displacement_rms, mass=mass)
+                   for rows in (ny, 2 * ny)]
+        n = nx * ny * len(lattices.lattice(lat).basis)
+        for name, value in zip(out, (*relaxed[0], relaxed[1][0], n), strict=True):
+            out[name][index] = value
+    dims = ("lattice", "kernel", "h", "a_grad")
+    ds = xr.Dataset({k: (dims, v) for k, v in out.items()},
+                    coords={"lattice": list(lattice_names), "kernel": list(kernel_names),
+                            "h": np.asarray(h_values, dtype=float),
+                            "a_grad": np.asarray(a_grads, dtype=float)})
+    io.describe(ds, SURFACE_ATTRIBUTES)
+    ds.attrs.update(thickness_in_h=float(thickness), force_tolerance=float(ftol),
+                    starts=int(starts), displacement_rms=float(displacement_rms))
+    return ds
+
+
 def surface_energy(lattice, kernel, h, a_grad, cells, gap=None, a_rho=1.0, mass=1.0,
-                   ftol=1e-9):
-    """(γ, largest residual force) of the relaxed slab of `cells` (γ per unit length)."""
+                   ftol=1e-9, starts=0, displacement_rms=0.05):
+    """(γ, spread, residual force) of the slab of `cells`, γ per unit length of one surface.
+
+    The slab is relaxed from the perfect lattice and from `starts` copies displaced at random
+    (seeds 1 … starts, rms `displacement_rms`), which break the symmetry that keeps a
+    minimiser from the perfect start on a saddle; γ is the lowest, spread the highest minus
+    the lowest (the surface's local minima), the force that of the lowest.
+    """
     potential = bulk_potential(lattice, kernel, h, a_rho, a_grad, mass)
     pos, box = slab(lattice, cells, 2.0 * h if gap is None else gap)
     masses = np.full(len(pos), mass)
-    _, energy, fmax = relax(pos, box, masses, potential, ftol)
     e_bulk = energy_per_particle(lattice, potential, mass)
-    return (energy - len(pos) * e_bulk) / (2.0 * box[0]), fmax
+    found = []
+    for seed in range(starts + 1):
+        start = pos if seed == 0 else pos + system.random_displacements(len(pos),
+                                                                         displacement_rms, seed)
+        _, energy, fmax = relax(start, box, masses, potential, ftol)
+        found.append(((energy - len(pos) * e_bulk) / (2.0 * box[0]), fmax))
+    gammas = [g for g, _ in found]
+    best = int(np.argmin(gammas))
+    return gammas[best], max(gammas) - gammas[best], found[best][1]
+
+
+def patch(lattice, cells, margin):
+    """(positions, box) of `cells` of a lattice centred in a periodic box `margin` wider and
+    taller than the patch (margin ≥ 2h: no particle sees the image of the far side)."""
+    pos, size = lattices.positions(lattice, *cells)
+    box = np.asarray(size, dtype=np.float64) + margin
+    return pos + 0.5 * margin, box
+
+
+def disc(lattice, radius, margin):
+    """(positions, box) of the lattice sites within `radius` of a site, centred in a periodic
+    square box of side 2 radius + margin."""
+    side = 2.0 * radius + margin
+    cells = [int(np.ceil(side / c)) for c in lattices.lattice(lattice).cell]
+    pos, size = lattices.positions(lattice, *cells)
+    centre = pos[np.argmin(np.hypot(*(pos - 0.5 * np.asarray(size)).T))]
+    keep = np.hypot(*(pos - centre).T) <= radius
+    box = np.array([side, side])
+    return pos[keep] - centre + 0.5 * box, box
+
+
+def shape_measures(positions, nn_distance):
+    """dict of the shape of a particle cloud (unwrapped, one image):
+
+    isoperimetric  P²/(4π A) of its convex hull: 1 for a disc, 4/π for a square;
+    filling        N/(n A'), A' = A + P b/2 + π b²/4 the hull grown by half a bond b, n = 1
+                   the bulk number density: 1 for a compact patch, below 1 with voids or
+                   strings;
+    aspect         √(λ_max/λ_min) of the second-moment tensor: 1 when not elongated;
+    clusters       pieces connected by bonds shorter than 1.5 × the nearest-neighbour distance.
+    """
+    hull = ConvexHull(positions)  # in 2D: area is the perimeter, volume the area
+    centred = positions - positions.mean(axis=0)
+    moments = np.linalg.eigvalsh(centred.T @ centred / len(positions))
+    return {"isoperimetric": hull.area**2 / (4.0 * np.pi * hull.volume),
+            "filling": len(positions) / (hull.volume + 0.5 * nn_distance * hull.area
+                                         + 0.25 * np.pi * nn_distance**2),
+            "aspect": float(np.sqrt(moments[1] / moments[0])),
+            "clusters": clusters(positions, 1.5 * nn_distance)}
+
+
+def clusters(positions, cutoff):
+    """Number of connected pieces of the graph of pairs closer than `cutoff`."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    span = np.ptp(positions, axis=0) + 2.0 * cutoff + 1.0  # a box with no periodic images
+    ii, jj = neighbours.pair_list(positions - positions.min(axis=0) + cutoff, span, cutoff)
+    graph = coo_matrix((np.ones(ii.size), (ii, jj)), shape=(len(positions),) * 2)
+    return int(connected_components(graph, directed=False)[0])
+
+
+def thermal_velocities(positions, masses, kinetic_energy, seed):
+    """Gaussian velocities with no net momentum or angular momentum about the centre of mass,
+    scaled to the given kinetic energy per particle."""
+    vel = system.random_displacements(len(positions), 1.0, seed)
+    r = positions - np.average(positions, axis=0, weights=masses)
+    spin = (np.sum(masses * (r[:, 0] * vel[:, 1] - r[:, 1] * vel[:, 0]))
+            / np.sum(masses[:, None] * r**2))  # ω = L / I
+    vel -= spin * np.stack([-r[:, 1], r[:, 0]], axis=1)
+    vel -= np.average(vel, axis=0, weights=masses)
+    return vel * np.sqrt(kinetic_energy * len(vel) / (0.5 * np.sum(masses[:, None] * vel**2)))
+
+
+def drop_run(lattice, cells, margin, potential, kinetic_energy, friction, dt, steps, stride,
+             seed, integrator="rk4", mass=1.0, progress=None):
+    """Trajectory of a square patch: relaxed (L-BFGS), given random velocities of the given
+    kinetic energy per particle, then run with friction ζ; `info` holds the relaxed energy."""
+    pos, box = patch(lattice, cells, margin)
+    masses = np.full(len(pos), mass)
+    relaxed, energy, fmax = relax(pos, box, masses, potential)
+    start = system.ParticleSystem(relaxed, thermal_velocities(relaxed, masses, kinetic_energy,
+                                                              seed), masses, box)
+    traj = dynamics.simulate(start, potential, integrator, dt, steps, stride, blowup=1e6,
+                             progress=progress, friction=friction)
+    traj.info.update(relaxed_energy=energy, relaxed_fmax=fmax)
+    return traj
+
+
+def density_slope(lattice, kernel, h, mass=1.0):
+    """dρ/da of the perfect lattice under uniform scaling (a the area per particle, 1 here):
+    ρ(s) = Σ_j m w(s r_j), a = s², so dρ/da = ½ Σ_j m w'(r_j) r_j at s = 1."""
+    cells = lattices.cells_for_range(lattice, h)
+    pos, box = lattices.positions(lattice, *cells)
+    ii, jj = neighbours.pair_list(pos, box, h)
+    r = np.hypot(*neighbours.minimum_image_vectors(pos[jj] - pos[ii], box).T)
+    return float(mass * np.sum(kernels.weight(kernel, r, h, derivative=1) * r) / len(pos))
+
+
+def bulk_pressure(rho, potential, slope):
+    """Pressure of the bulk at site density ρ to first order: p = −de/da = −a_ρ (ρ − ρ0) dρ/da
+    (a homogeneous bulk has ∇ρ = 0, so only Φ_ρ contributes)."""
+    return -potential.a_rho * (rho - potential.rho0) * slope
+
+
+def laplace_pressure(lattice, radius, margin, potential, mass=1.0):
+    """(R, Δp) of a relaxed disc of sites within `radius`: R = √(N/(π n)) and the bulk
+    pressure at the mean site density of the particles within R/2 of its centre."""
+    pos, box = disc(lattice, radius, margin)
+    masses = np.full(len(pos), mass)
+    relaxed, _, _ = relax(pos, box, masses, potential)
+    rho = dynamics.site_density(relaxed, box, masses, potential.kernel, potential.h)
+    r_drop = np.sqrt(len(pos) / np.pi)
+    inner = np.hypot(*(relaxed - relaxed.mean(axis=0)).T) < 0.5 * r_drop
+    slope = density_slope(lattice, potential.kernel, potential.h, mass)
+    return r_drop, bulk_pressure(float(rho[inner].mean()), potential, slope)
+
+
+def drops_study(drops, laplace, slabs, mass=1.0, progress=None):
+    """Dataset of the drop runs over a_grad (shape measures against time, positions) and of
+    the Laplace discs over radius (pressure jump against γ/R).
+
+    drops: lattice, cells, kernel, h, a_grad (list), margin, kinetic_energy, friction, dt,
+    steps, stride, seed; laplace: lattice, kernel, h, a_grad, radii, margin; slabs: thickness,
+    ftol, starts, displacement_rms of the slabs that give each scene's γ.
+    progress(name) → a progress callback of `dynamics.simulate` for the run `name`.
+    """
+    b = lattices.lattice(drops["lattice"]).nearest_neighbour_distance
+    runs = []
+    for a in drops["a_grad"]:
+        potential = bulk_potential(drops["lattice"], drops["kernel"], drops["h"], 1.0, a, mass)
+        runs.append(drop_run(drops["lattice"], drops["cells"], drops["margin"], potential,
+                             drops["kinetic_energy"], drops["friction"], drops["dt"],
+                             drops["steps"], drops["stride"], drops["seed"], mass=mass,
+                             progress=None if progress is None else progress(f"a_grad={a:g}")))
+    n = runs[0].positions.shape[1]
+    shapes = np.array([[[shape_measures(p, b)[k] for k in SHAPES] for p in t.positions]
+                       for t in runs])  # (a_grad, time, measure)
+    ds = xr.Dataset(
+        {"positions": (("a_grad", "time", "particle", "xy"),
+                       np.array([t.positions for t in runs])),
+         **{k: (("a_grad", "time"), shapes[..., m]) for m, k in enumerate(SHAPES)},
+         "kinetic_energy": (("a_grad", "time"), np.array([t.kinetic_energy for t in runs]) / n),
+         "potential_energy": (("a_grad", "time"),
+                              np.array([t.potential_energy.sum(axis=1) for t in runs]) / n),
+         "drop_surface_energy": ("a_grad", [scene_surface_energy({**drops, "a_grad": a},
+                                                                  slabs, mass)
+                                            for a in drops["a_grad"]]),
+         **_laplace_discs(laplace, slabs, mass)},
+        coords={"a_grad": np.asarray(drops["a_grad"], dtype=float), "time": runs[0].times,
+                "xy": ["x", "y"]})
+    io.describe(ds, DROP_ATTRIBUTES)
+    ds.attrs.update(nn_distance=float(b), n_particles=int(n))
+    return ds
+
+
+def scene_surface_energy(scene, slabs, mass=1.0):
+    """γ of the slab of a scene's lattice, kernel, h and a_grad (`surface_energy`)."""
+    cells = slab_cells(scene["lattice"], scene["h"], slabs["thickness"])
+    return surface_energy(scene["lattice"], scene["kernel"], scene["h"], scene["a_grad"], cells,
+                          mass=mass, ftol=slabs["ftol"], starts=slabs["starts"],
+                          displacement_rms=slabs["displacement_rms"])[0]
+
+
+def _laplace_discs(laplace, slabs, mass):
+    potential = bulk_potential(laplace["lattice"], laplace["kernel"], laplace["h"], 1.0,
+                               laplace["a_grad"], mass)
+    gamma = scene_surface_energy(laplace, slabs, mass)
+    r, dp = np.array([laplace_pressure(laplace["lattice"], radius, laplace["margin"],
+                                       potential, mass) for radius in laplace["radii"]]).T
+    return {"radius": ("disc", r), "pressure_jump": ("disc", dp),
+            "laplace_pressure": ("disc", gamma / r), "laplace_surface_energy": ((), gamma)}

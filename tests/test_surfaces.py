@@ -2,8 +2,9 @@
 
 import numpy as np
 import pytest
+import xarray as xr
 
-from spamcore import kernels, surfaces
+from spamcore import dynamics, kernels, lattices, surface_claims, surfaces, system
 
 
 def _slab(lattice="triangular", cells=(6, 6), a_grad=1.0, kernel="smooth", h=3.0):
@@ -49,13 +50,122 @@ def test_relaxation_reaches_the_force_tolerance():
 
 
 def test_surface_energy_does_not_depend_on_the_slab_length():
-    short, _ = surfaces.surface_energy("triangular", "smooth", 3.0, 1.0, (6, 6))
-    long, _ = surfaces.surface_energy("triangular", "smooth", 3.0, 1.0, (12, 6))
+    short, *_ = surfaces.surface_energy("triangular", "smooth", 3.0, 1.0, (6, 6))
+    long, *_ = surfaces.surface_energy("triangular", "smooth", 3.0, 1.0, (12, 6))
     assert long == pytest.approx(short, rel=1e-6)
 
 
 def test_no_surface_energy_without_the_gradient_term():
     """The density potential alone lets the surface rows close up to ρ = ρ0: γ = 0."""
-    gamma, _ = surfaces.surface_energy("triangular", "lucy", 3.0, 0.0, (6, 6))
-    with_grad, _ = surfaces.surface_energy("triangular", "lucy", 3.0, 1.0, (6, 6))
+    gamma, *_ = surfaces.surface_energy("triangular", "lucy", 3.0, 0.0, (6, 6))
+    with_grad, *_ = surfaces.surface_energy("triangular", "lucy", 3.0, 1.0, (6, 6))
     assert abs(gamma) < 1e-12 < with_grad
+
+
+def test_friction_damps_velocities_exactly():
+    """A lone particle feels no force: with friction ζ its velocity is v0 e^{−ζ t}."""
+    start = system.ParticleSystem(np.array([[3.0, 3.0]]), np.array([[0.2, -0.1]]),
+                                  np.ones(1), np.array([7.0, 7.0]))
+    potential = dynamics.DensityPotential("lucy", 3.0, 1.0, 1.0, 0.5)
+    traj = dynamics.simulate(start, potential, "rk4", 0.05, 200, 100, friction=0.1)
+    np.testing.assert_allclose(traj.velocities[-1], start.velocities * np.exp(-0.1 * 10.0),
+                               rtol=1e-12)
+    undamped = dynamics.simulate(start, potential, "rk4", 0.05, 200, 100)
+    same = dynamics.simulate(start, potential, "rk4", 0.05, 200, 100, friction=0.0)
+    np.testing.assert_array_equal(undamped.positions, same.positions)
+    with pytest.raises(ValueError, match="friction"):
+        dynamics.simulate(start, potential, "rk4", 0.05, 200, 100, friction=-1.0)
+
+
+def test_coincident_particles_add_density_and_no_force():
+    pos = np.array([[2.0, 2.0], [2.0, 2.0], [3.0, 2.5]])
+    box = np.array([8.0, 8.0])
+    rho = dynamics.site_density(pos, box, np.ones(3), "lucy", 3.0)
+    w = kernels.weight("lucy", np.array([0.0, np.hypot(1.0, 0.5)]), 3.0)
+    assert rho[0] == pytest.approx(2 * w[0] + w[1], rel=1e-14)
+    energies, force = dynamics.DensityPotential("lucy", 3.0, 1.0, 0.0, 1.0).energy_and_forces(
+        pos, box, np.ones(3))
+    assert np.isfinite(force).all() and np.isfinite(list(energies.values())).all()
+    np.testing.assert_allclose(force[0], force[1], rtol=1e-14)  # the same place, the same push
+
+
+def test_bulk_pressure_is_minus_the_energy_derivative_per_area():
+    """p = −de/da of a uniformly scaled periodic lattice, against a finite difference."""
+    lattice, h = "triangular", 3.0
+    potential = surfaces.bulk_potential(lattice, "smooth", h, 1.0, 1.0)
+    pos, box = lattices.positions(lattice, *lattices.cells_for_range(lattice, h))
+    masses = np.ones(len(pos))
+
+    def energy(s):
+        return sum(potential.energy_and_forces(s * pos, s * box, masses)[0].values()) / len(pos)
+
+    s, ds = 0.999, 1e-6
+    finite_difference = -(energy(s + ds) - energy(s - ds)) / ((s + ds) ** 2 - (s - ds) ** 2)
+    rho = dynamics.site_density(s * pos, s * box, masses, "smooth", h).mean()
+    slope = surfaces.density_slope(lattice, "smooth", h)
+    assert finite_difference > 0  # compressed
+    assert surfaces.bulk_pressure(rho, potential, slope) == pytest.approx(finite_difference,
+                                                                          rel=0.02)
+
+
+def test_shape_measures_of_a_square_a_disc_and_two_pieces():
+    square, _ = surfaces.patch("square", (16, 16), 8.0)
+    m = surfaces.shape_measures(square, 1.0)
+    assert m["isoperimetric"] == pytest.approx(4 / np.pi, rel=1e-12)
+    assert m["filling"] == pytest.approx(1.0, abs=0.01)
+    assert m["aspect"] == pytest.approx(1.0, abs=1e-12) and m["clusters"] == 1
+    disc, box = surfaces.disc("triangular", 10.0, 6.0)
+    assert len(disc) == pytest.approx(np.pi * 100, rel=0.05)
+    assert np.hypot(*(disc - 0.5 * box).T).max() <= 10.0
+    assert surfaces.shape_measures(disc, 1.0746)["isoperimetric"] < 1.04  # hull facets
+    strip = square[square[:, 1] < square[:, 1].min() + 0.5]  # one row: a string
+    assert surfaces.shape_measures(np.vstack([strip, strip + [0.0, 5.0]]),
+                                   1.0)["clusters"] == 2
+
+
+def test_thermal_velocities_have_no_momentum_or_spin():
+    pos, _ = surfaces.patch("hexagonal", (4, 3), 6.0)
+    masses = np.ones(len(pos))
+    vel = surfaces.thermal_velocities(pos, masses, 0.01, seed=3)
+    r = pos - pos.mean(axis=0)
+    assert np.abs(vel.sum(axis=0)).max() < 1e-14
+    assert abs(np.sum(r[:, 0] * vel[:, 1] - r[:, 1] * vel[:, 0])) < 1e-13
+    assert 0.5 * np.sum(vel**2) / len(pos) == pytest.approx(0.01, rel=1e-12)
+
+
+def _tension(gamma_without_grad):
+    values = np.full((1, 1, 1, 2), 0.01)
+    values[..., 0] = gamma_without_grad
+    dims = ("lattice", "kernel", "h", "a_grad")
+    return xr.Dataset({"surface_energy": (dims, values),
+                       "surface_energy_thick": (dims, values.copy()),
+                       "surface_energy_spread": (dims, np.zeros_like(values)),
+                       "residual_force": (dims, np.full_like(values, 1e-10))},
+                      coords={"lattice": ["square"], "kernel": ["lucy"], "h": [3.0],
+                              "a_grad": [0.0, 1.0]}, attrs={"force_tolerance": 1e-9})
+
+
+def test_surface_tension_claims_fail_on_a_tension_without_the_gradient():
+    status = {c.id: c.status for c in surface_claims.surface_tension_claims(_tension(0.0))}
+    assert status == {"surface_tension_with_gradient": "pass",
+                      "no_surface_tension_without_gradient": "pass",
+                      "relaxations_reach_force_tolerance": "pass",
+                      "slab_thickness_converged": "pass"}
+    failing = {c.id: c.status for c in surface_claims.surface_tension_claims(_tension(1e-3))}
+    assert failing["no_surface_tension_without_gradient"] == "fail"
+
+
+@pytest.mark.parametrize("stress, status", [(1.0, "pass"), (3.0, "fail")])
+def test_laplace_claim_compares_the_fitted_surface_stress_with_gamma(stress, status):
+    r = np.array([10.0, 15.0, 20.0])
+    ds = xr.Dataset({"radius": ("disc", r), "pressure_jump": ("disc", stress * 0.02 / r),
+                     "laplace_pressure": ("disc", 0.02 / r), "laplace_surface_energy": 0.02})
+    assert surface_claims.laplace_claim(ds).status == status
+
+
+def test_drop_rounds_with_the_gradient_term():
+    """A small patch relaxed with a_∇ = 1 is rounder than the square it started as."""
+    potential = surfaces.bulk_potential("square", "lucy", 3.0, 1.0, 1.0)
+    traj = surfaces.drop_run("square", (12, 12), 8.0, potential, 0.01, 0.01, 0.05, 400, 200, 1)
+    assert surfaces.shape_measures(traj.positions[-1], 1.0)["isoperimetric"] < 1.1 < 4 / np.pi
+    assert traj.kinetic_energy[-1] < traj.kinetic_energy[0]
