@@ -8,6 +8,7 @@ include: "workflow/rules/md.smk"
 include: "workflow/rules/lattice_dynamics.smk"
 include: "workflow/rules/stability.smk"
 include: "workflow/rules/speed_accuracy.smk"
+include: "workflow/rules/free_surfaces.smk"
 include: "workflow/rules/validation.smk"
 
 

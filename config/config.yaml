@@ -179,3 +179,37 @@ lattice_sum_convergence:
   cost_lattice: hexagonal
   cost_cells: [16, 12]            # 768 particles; the box must exceed 2 max(cost_h)
   coefficients: {rho: 1.0, grad: 1.0}
+
+# Free surfaces (fig13, fig14): a slab's surface energy per length, drops with and without the
+# gradient potential, and Laplace's law.  rho0 is always the bulk site density of the lattice.
+free_surfaces:
+  surface_tension:
+    lattices: [square, triangular, hexagonal]
+    kernels: [lucy, smooth]
+    h: [2.5, 3.0, 3.5, 4.0]
+    a_grad: [0.0, 0.1, 0.3, 1.0, 3.0]
+    thickness: 3.0        # slab thickness >= 3h; gamma is also found for a slab twice as thick
+    ftol: 1.0e-7          # relaxation stops when the largest force component is below this
+                          # (float64 energies of order 1 stall L-BFGS near 3e-8)
+    starts: 3             # relaxed also from 3 randomly displaced copies; gamma is the lowest
+    displacement_rms: 0.05
+  drops:
+    lattice: square
+    cells: [16, 16]       # 256 particles
+    kernel: lucy
+    h: 3.0
+    a_grad: [0.0, 0.3, 1.0]
+    margin: 16.0          # empty space around the patch (>= 2h; room for it to change shape)
+    kinetic_energy: 0.01  # per particle, given after the relaxation (zero momentum and spin)
+    friction: 0.002       # light damping: velocities decay as exp(-0.002 t)
+    dt: 0.05
+    steps: 40000          # t = 2000: the kinetic energy falls by e^-8
+    stride: 400
+    seed: 1               # each scene's gamma is found as in surface_tension
+  laplace:
+    lattice: triangular   # elastically isotropic in 2D
+    kernel: smooth
+    h: 3.0
+    a_grad: 1.0
+    radii: [9.0, 12.0, 18.0, 24.0, 30.0]
+    margin: 8.0

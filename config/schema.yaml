@@ -240,6 +240,78 @@ properties:
       cost_lattice: {type: string, enum: [square, triangular, hexagonal]}
       cost_cells: {$ref: "#/$defs/cells"}
       coefficients: {$ref: "#/$defs/term_coefficients"}
+  free_surfaces:
+    description: slabs (surface energy, fig13), drops and Laplace discs (fig14)
+    type: object
+    additionalProperties: false
+    required: [surface_tension, drops, laplace]
+    properties:
+      surface_tension:
+        type: object
+        additionalProperties: false
+        required: [lattices, kernels, h, a_grad, thickness, ftol, starts, displacement_rms]
+        properties:
+          lattices:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: string, enum: [square, triangular, hexagonal]}
+          kernels:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: string, enum: [lucy, smooth]}
+          h:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: number, exclusiveMinimum: 0}
+          a_grad:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: number, minimum: 0}
+          thickness: {type: number, minimum: 1}
+          ftol: {type: number, exclusiveMinimum: 0}
+          starts: {type: integer, minimum: 0}
+          displacement_rms: {type: number, exclusiveMinimum: 0}
+      drops:
+        type: object
+        additionalProperties: false
+        required: [lattice, cells, kernel, h, a_grad, margin, kinetic_energy, friction, dt,
+                   steps, stride, seed]
+        properties:
+          lattice: {type: string, enum: [square, triangular, hexagonal]}
+          cells: {$ref: "#/$defs/cells"}
+          kernel: {type: string, enum: [lucy, smooth]}
+          h: {type: number, exclusiveMinimum: 0}
+          a_grad:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: number, minimum: 0}
+          margin: {type: number, exclusiveMinimum: 0}
+          kinetic_energy: {type: number, exclusiveMinimum: 0}
+          friction: {type: number, minimum: 0}
+          dt: {type: number, exclusiveMinimum: 0}
+          steps: {type: integer, minimum: 1}
+          stride: {type: integer, minimum: 1}
+          seed: {type: integer, minimum: 0}
+      laplace:
+        type: object
+        additionalProperties: false
+        required: [lattice, kernel, h, a_grad, radii, margin]
+        properties:
+          lattice: {type: string, enum: [square, triangular, hexagonal]}
+          kernel: {type: string, enum: [lucy, smooth]}
+          h: {type: number, exclusiveMinimum: 0}
+          a_grad: {type: number, exclusiveMinimum: 0}
+          radii:
+            type: array
+            minItems: 2
+            uniqueItems: true
+            items: {type: number, exclusiveMinimum: 0}
+          margin: {type: number, exclusiveMinimum: 0}
   lattice_dynamics:
     description: lattice dynamics (Hessian, phonons) and elastic constants of perfect lattices
     type: object

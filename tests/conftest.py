@@ -70,6 +70,16 @@ TINY_CONFIG = {
         "cost_h": [2.0, 3.0], "cost_lattice": "hexagonal", "cost_cells": [4, 3],
         "coefficients": {"rho": 1.0, "grad": 1.0},
     },
+    "free_surfaces": {
+        "surface_tension": {"lattices": ["triangular"], "kernels": ["lucy"], "h": [3.0],
+                            "a_grad": [0.0, 1.0], "thickness": 2.0, "ftol": 1e-8, "starts": 1,
+                            "displacement_rms": 0.05},
+        "drops": {"lattice": "square", "cells": [8, 8], "kernel": "lucy", "h": 3.0,
+                  "a_grad": [0.0, 1.0], "margin": 6.0, "kinetic_energy": 0.01,
+                  "friction": 0.01, "dt": 0.05, "steps": 200, "stride": 100, "seed": 1},
+        "laplace": {"lattice": "triangular", "kernel": "smooth", "h": 3.0, "a_grad": 1.0,
+                    "radii": [6.0, 8.0], "margin": 6.0},
+    },
     "melting": {
         "threshold": 1.0,
         "report_thresholds": [0.1, 0.5, 1.0],

@@ -138,6 +138,14 @@ BAD_CONFIGS = {
                                                "timestep_stability.scene.rho0"),
     "cost box shorter than 2h": (("lattice_sum_convergence", "cost_h"), [2.0, 9.0],
                                  "lattice_sum_convergence.cost_cells"),
+    "drop margin below 2h": (("free_surfaces", "drops", "margin"), 5.0,
+                             "free_surfaces.drops.margin"),
+    "negative friction": (("free_surfaces", "drops", "friction"), -0.1,
+                          "free_surfaces.drops.friction"),
+    "drop stride not dividing the run": (("free_surfaces", "drops", "stride"), 300,
+                                         "free_surfaces.drops.stride"),
+    "one Laplace disc": (("free_surfaces", "laplace", "radii"), [8.0],
+                         "free_surfaces.laplace.radii"),
 }
 
 
@@ -368,6 +376,28 @@ def test_speed_accuracy_outputs(tiny_run):
             "cheapest_at_required_accuracy"} <= ids["fig10_accuracy_vs_cost"]
     assert {"stability_limit_rk4_linear", "stability_limit_verlet_scene"} <= ids[
         "fig11_timestep_stability"]
+
+
+def test_free_surface_outputs(tiny_run):
+    with xr.open_dataset(tiny_run / "results/data/surface_tension.nc") as ds:
+        assert ds.surface_energy.dims == ("lattice", "kernel", "h", "a_grad")
+        assert ds.surface_energy.attrs["units"] and ds.surface_energy.attrs["long_name"]
+        assert abs(float(ds.surface_energy.sel(a_grad=0.0).max())) < 1e-6
+        assert float(ds.surface_energy.sel(a_grad=1.0).min()) > 1e-4
+    with xr.open_dataset(tiny_run / "results/data/drops.nc") as ds:
+        assert ds.positions.dims == ("a_grad", "time", "particle", "xy")
+        assert ds.isoperimetric.dims == ("a_grad", "time") and ds.sizes["time"] == 3
+        assert ds.pressure_jump.dims == ("disc",) and ds.sizes["disc"] == 2
+    for figure in ("fig13_surface_tension", "fig14_drops"):
+        for ext in ("png", "pdf"):
+            assert (tiny_run / f"results/figures/{figure}.{ext}").stat().st_size > 10_000
+    ids = {f: {c["id"] for c in json.loads(
+        (tiny_run / f"results/reports/{f}.json").read_text())["claims"]}
+        for f in ("fig13_surface_tension", "fig14_drops")}
+    assert {"surface_tension_with_gradient", "no_surface_tension_without_gradient"} <= ids[
+        "fig13_surface_tension"]
+    assert {"drop_rounds_with_gradient", "no_string_phase_with_gradient",
+            "laplace_law"} <= ids["fig14_drops"]
 
 
 def test_browsable_report(tiny_run):

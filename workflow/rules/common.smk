@@ -84,6 +84,7 @@ def check_config(config):
                 "melting.replicas.cells", {**config["scenes"][name], "cells": cells}
             )
     check_speed_accuracy(config)
+    check_free_surfaces(config.get("free_surfaces"))
     smap = config["stability_map"]
     if "md" in smap:
         for label, per_lattice in smap["cells"].items():
@@ -149,6 +150,23 @@ def check_speed_accuracy(config):
         )
 
 
+def check_free_surfaces(study):
+    """The drops' stride divides their run; every margin leaves a gap of at least 2h."""
+    if not study:
+        return
+    if study["drops"]["steps"] % study["drops"]["stride"]:
+        refuse(
+            "config error at 'free_surfaces.drops.stride': must divide steps "
+            f"({study['drops']['steps']}), got {study['drops']['stride']}"
+        )
+    for part in ("drops", "laplace"):
+        if study[part]["margin"] < 2 * study[part]["h"]:
+            refuse(
+                f"config error at 'free_surfaces.{part}.margin': must be at least 2h = "
+                f"{2 * study[part]['h']:g}, got {study[part]['margin']:g}"
+            )
+
+
 def check_box(key, scene):
     """The periodic box of `cells` must be at least 2h long in both directions."""
     lx, ly = lattices.lattice(scene["lattice"]).cell
@@ -185,6 +203,11 @@ SPEED_ACCURACY = {  # figure: its dataset (made when its config section is prese
 SPEED_ACCURACY_REPORTS = [
     f for f in SPEED_ACCURACY if f != "fig12_lattice_sum_convergence"
 ]
+FREE_SURFACES = (  # figure: its dataset (made when free_surfaces is configured)
+    {"fig13_surface_tension": "surface_tension", "fig14_drops": "drops"}
+    if "free_surfaces" in config
+    else {}
+)
 
 
 def alternatives(names):
@@ -267,7 +290,8 @@ def all_outputs():
             + ["fig6_phonons", "fig7_stability_map"]
             + FIG8
             + FIG9
-            + list(SPEED_ACCURACY),
+            + list(SPEED_ACCURACY)
+            + list(FREE_SURFACES),
             ext=["png", "pdf"],
         )
         + expand(
@@ -287,5 +311,5 @@ def report_paths():
     energy = ["energy_conservation"] if SCENES else []
     smap = ["fig7_stability_map"] if "md" in config["stability_map"] else []
     figures = LATTICE_FIGURES + md + energy + ["fig6_phonons"] + smap + FIG8 + FIG9
-    figures += SPEED_ACCURACY_REPORTS
+    figures += SPEED_ACCURACY_REPORTS + list(FREE_SURFACES)
     return expand("results/reports/{figure}.json", figure=figures)

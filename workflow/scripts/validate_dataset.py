@@ -2,13 +2,15 @@
 
 from script_support import load, setup_logging, write_validation
 
-from spamcore import conservation, stability, timestep_claims
+from spamcore import conservation, stability, surface_claims, timestep_claims
 
 CLAIMS = {  # figure: claims(Dataset)
     "fig7_stability_map": stability.map_claims,
     "fig9_energy_conservation": conservation.claims,
     "fig10_accuracy_vs_cost": timestep_claims.accuracy_claims,
     "fig11_timestep_stability": timestep_claims.stability_claims,
+    "fig13_surface_tension": surface_claims.surface_tension_claims,
+    "fig14_drops": surface_claims.drop_claims,
 }
 
 
