@@ -20,6 +20,8 @@ pressure inside, from the bulk equation of state, is Δp = γ/R.
 import numpy as np
 import xarray as xr
 from scipy.optimize import minimize
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
 from scipy.spatial import ConvexHull
 
 from spamcore import dynamics, io, kernels, lattices, neighbours, system
@@ -193,9 +195,6 @@ def shape_measures(positions, nn_distance):
 
 def clusters(positions, cutoff):
     """Number of connected pieces of the graph of pairs closer than `cutoff`."""
-    from scipy.sparse import coo_matrix
-    from scipy.sparse.csgraph import connected_components
-
     span = np.ptp(positions, axis=0) + 2.0 * cutoff + 1.0  # a box with no periodic images
     ii, jj = neighbours.pair_list(positions - positions.min(axis=0) + cutoff, span, cutoff)
     graph = coo_matrix((np.ones(ii.size), (ii, jj)), shape=(len(positions),) * 2)
@@ -217,7 +216,9 @@ def thermal_velocities(positions, masses, kinetic_energy, seed):
 def drop_run(lattice, cells, margin, potential, kinetic_energy, friction, dt, steps, stride,
              seed, integrator="rk4", mass=1.0, progress=None):
     """Trajectory of a square patch: relaxed (L-BFGS), given random velocities of the given
-    kinetic energy per particle, then run with friction ζ; `info` holds the relaxed energy."""
+    kinetic energy per particle, then run with friction ζ; `info` holds the relaxed energy.
+    Friction only lowers the energy, so the blow-up limit is left wide: the run stops at a
+    non-finite energy."""
     pos, box = patch(lattice, cells, margin)
     masses = np.full(len(pos), mass)
     relaxed, energy, fmax = relax(pos, box, masses, potential)

@@ -9,7 +9,8 @@ def main(output, study, rule="drops", log=None):
     logger = setup_logging(log)
     drops = study["drops"]
     ds = surfaces.drops_study(drops, study["laplace"], study["slabs"],
-                              progress=lambda name: progress_logger(logger, name, drops))
+                              progress=lambda name: progress_logger(logger, name, drops,
+                                                                   "energy lost to friction"))
     ds.attrs.update(provenance.provenance(study, rule))
     io.write_dataset(ds, output)
     logger.info("%d drops of %d particles, %d Laplace discs -> %s", ds.sizes["a_grad"],

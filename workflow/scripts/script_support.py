@@ -20,17 +20,18 @@ def setup_logging(log_path=None):
     return logging.getLogger("spamcore.workflow")
 
 
-def progress_logger(logger, name, scene):
-    """log(steps_done, frames): steps, simulated time, energy error and an ETA."""
+def progress_logger(logger, name, scene, label="energy error"):
+    """log(steps_done, frames): steps, simulated time, (E − E0)/|E0| (logged as `label`) and
+    an ETA."""
     start = time.perf_counter()
 
     def log(done, frames):
-        e0, energy = (frames[k][3] + sum(frames[k][4]) for k in (0, -1))  # frame 0: t = 0
+        e0, e = (frames[k][3] + sum(frames[k][4]) for k in (0, -1))  # frame 0: t = 0
         elapsed = time.perf_counter() - start
         eta = elapsed * (scene["steps"] - done) / done
-        logger.info("%s: %d/%d steps (%.0f%%), t = %.6g, energy error %.3e, ETA %.0f s",
+        logger.info("%s: %d/%d steps (%.0f%%), t = %.6g, %s %.3e, ETA %.0f s",
                     name, done, scene["steps"], 100 * done / scene["steps"],
-                    done * scene["dt"], (energy - e0) / abs(e0), eta)
+                    done * scene["dt"], label, (e - e0) / abs(e0), eta)
 
     return log
 
