@@ -26,6 +26,7 @@ from scipy.spatial import ConvexHull
 
 from spamcore import dynamics, io, kernels, lattices, neighbours, system
 
+A_GRAD = ("coefficient a_grad of the gradient potential", "1")
 SURFACE_ATTRIBUTES = {
     "surface_energy": ("surface energy per unit length gamma of the relaxed slab", "m2 l-5"),
     "surface_energy_spread": ("highest minus lowest gamma over the relaxations' starts",
@@ -34,7 +35,7 @@ SURFACE_ATTRIBUTES = {
     "residual_force": ("largest force component left after the lowest relaxation", "m2 l-5"),
     "slab_particles": ("particles in the slab", "1"),
     "h": ("range of the weight function", "l"),
-    "a_grad": ("coefficient a_grad of the gradient potential", "1"),
+    "a_grad": A_GRAD,
 }
 SHAPES = ("isoperimetric", "filling", "aspect", "clusters")  # see `shape_measures`
 DROP_ATTRIBUTES = {
@@ -52,7 +53,7 @@ DROP_ATTRIBUTES = {
     "laplace_pressure": ("Laplace's 2D pressure jump gamma / R", "m2 l-6"),
     "laplace_surface_energy": ("gamma of the Laplace scene's relaxed slab", "m2 l-5"),
     "time": ("time", "t"),
-    "a_grad": ("coefficient a_grad of the gradient potential", "1"),
+    "a_grad": A_GRAD,
 }
 
 
