@@ -24,7 +24,7 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import ConvexHull
 
-from spamcore import dynamics, io, kernels, lattices, neighbours, system
+from spamcore import dynamics, io, lattice_sums, lattices, neighbours, system
 
 A_GRAD = ("coefficient a_grad of the gradient potential", "1")
 SURFACE_ATTRIBUTES = {
@@ -64,11 +64,9 @@ def slab(lattice, cells, gap):
 
 
 def bulk_potential(lattice, kernel, h, a_rho, a_grad, mass=1.0):
-    """The DensityPotential whose ρ0 is the perfect periodic lattice's site density."""
-    cells = lattices.cells_for_range(lattice, h)
-    pos, box = lattices.positions(lattice, *cells)
-    rho = dynamics.site_density(pos, box, np.full(len(pos), mass), kernel, h)
-    return dynamics.DensityPotential(kernel, h, a_rho, a_grad, float(rho.mean()))
+    """The DensityPotential whose ρ0 is the perfect lattice's site density (its lattice sum)."""
+    rho0 = lattice_sums.lattice_sums(lattice, kernel, h, mass)["density"]
+    return dynamics.DensityPotential(kernel, h, a_rho, a_grad, rho0)
 
 
 def energy_per_particle(lattice, potential, mass=1.0):
@@ -91,6 +89,7 @@ def relax(positions, box, masses, potential, ftol=1e-9, max_iterations=20000):
                       options={"maxiter": max_iterations, "gtol": ftol, "ftol": 0.0,
                                "maxcor": 30})
     x = result.x.reshape(shape)
+    # evaluated afresh: after a failed line search result.fun may belong to the rejected trial
     energies, force = potential.energy_and_forces(x, box, masses)
     return x, sum(energies.values()), float(np.abs(force).max())
 
@@ -233,12 +232,10 @@ def drop_run(lattice, cells, margin, potential, kinetic_energy, friction, dt, st
 
 def density_slope(lattice, kernel, h, mass=1.0):
     """dρ/da of the perfect lattice under uniform scaling (a the area per particle, 1 here):
-    ρ(s) = Σ_j m w(s r_j), a = s², so dρ/da = ½ Σ_j m w'(r_j) r_j at s = 1."""
-    cells = lattices.cells_for_range(lattice, h)
-    pos, box = lattices.positions(lattice, *cells)
-    ii, jj = neighbours.pair_list(pos, box, h)
-    r = np.hypot(*neighbours.minimum_image_vectors(pos[jj] - pos[ii], box).T)
-    return float(mass * np.sum(kernels.weight(kernel, r, h, derivative=1) * r) / len(pos))
+    ρ(s) = Σ_j m w(s r_j), a = s², so dρ/da = ½ Σ_j m w'(r_j) r_j = ½ (S_xx + S_yy) at s = 1,
+    the strain sums of `lattice_sums.site_sums`."""
+    sums = lattice_sums.site_sums(lattice, kernel, h, mass)
+    return float(0.5 * np.mean(sums["sxx"] + sums["syy"]))
 
 
 def bulk_pressure(rho, potential, slope):
@@ -247,16 +244,16 @@ def bulk_pressure(rho, potential, slope):
     return -potential.a_rho * (rho - potential.rho0) * slope
 
 
-def laplace_pressure(lattice, radius, margin, potential, mass=1.0):
+def laplace_pressure(lattice, radius, margin, potential, slope, mass=1.0):
     """(R, Δp) of a relaxed disc of sites within `radius`: R = √(N/(π n)) and the bulk
-    pressure at the mean site density of the particles within R/2 of its centre."""
+    pressure (`bulk_pressure`, slope = `density_slope`) at the mean site density of the
+    particles within R/2 of its centre."""
     pos, box = disc(lattice, radius, margin)
     masses = np.full(len(pos), mass)
     relaxed, _, _ = relax(pos, box, masses, potential)
     rho = dynamics.site_density(relaxed, box, masses, potential.kernel, potential.h)
     r_drop = np.sqrt(len(pos) / np.pi)
     inner = np.hypot(*(relaxed - relaxed.mean(axis=0)).T) < 0.5 * r_drop
-    slope = density_slope(lattice, potential.kernel, potential.h, mass)
     return r_drop, bulk_pressure(float(rho[inner].mean()), potential, slope)
 
 
@@ -310,7 +307,9 @@ def _laplace_discs(laplace, slabs, mass):
     potential = bulk_potential(laplace["lattice"], laplace["kernel"], laplace["h"], 1.0,
                                laplace["a_grad"], mass)
     gamma = scene_surface_energy(laplace, slabs, mass)
+    slope = density_slope(laplace["lattice"], laplace["kernel"], laplace["h"], mass)
     r, dp = np.array([laplace_pressure(laplace["lattice"], radius, laplace["margin"],
-                                       potential, mass) for radius in laplace["radii"]]).T
+                                       potential, slope, mass)
+                      for radius in laplace["radii"]]).T
     return {"radius": ("disc", r), "pressure_jump": ("disc", dp),
             "laplace_pressure": ("disc", gamma / r), "laplace_surface_energy": ((), gamma)}

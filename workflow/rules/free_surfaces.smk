@@ -1,7 +1,7 @@
 # Free surfaces: the surface tension the gradient potential supplies (fig13) and drops of
 # particles with and without it, with Laplace's law on relaxed discs (fig14).
 
-SURFACE_CORE = TIMESTEP_CORE[:6] + ["system", "surfaces"]
+SURFACE_CORE = TIMESTEP_CORE[:6] + ["system", "lattice_sums", "surfaces"]
 
 
 rule surface_tension:
