@@ -48,7 +48,8 @@ def _pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_grad, with_curv):
     vanish) gets w′ = 0 and is skipped by the force pass.
     """
     n = masses.size
-    rho = masses * kernels.derivatives(kid, 0.0, h)[0]
+    w0 = kernels.derivatives(kid, 0.0, h)[0]
+    rho = masses * w0
     grad = np.zeros((n, 2))
     curv = np.zeros((n, 2))  # A = ρ_xx − ρ_yy, B = 2 ρ_xy
     lx, ly = box[0], box[1]
@@ -65,7 +66,6 @@ def _pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_grad, with_curv):
             geo[2, p] = 0.0
             continue
         if r2 == 0.0:  # coincident: density only, no force (see `forces`)
-            w0 = kernels.derivatives(kid, 0.0, h)[0]
             rho[i] += masses[j] * w0
             rho[j] += masses[i] * w0
             geo[2, p] = 0.0
