@@ -146,6 +146,10 @@ BAD_CONFIGS = {
                                          "free_surfaces.drops.stride"),
     "one Laplace disc": (("free_surfaces", "laplace", "radii"), [8.0],
                          "free_surfaces.laplace.radii"),
+    "drops without the a_grad = 0 reference": (("free_surfaces", "drops", "a_grad"), [1.0],
+                                               "free_surfaces.drops.a_grad"),
+    "slabs without a gradient term": (("free_surfaces", "surface_tension", "a_grad"), [0.0],
+                                      "free_surfaces.surface_tension.a_grad"),
 }
 
 

@@ -73,12 +73,8 @@ def check_config(config):
     for name, scene in config.get("scenes", {}).items():
         check_scene(f"scenes.{name}", scene)
     replicas = config["melting"]["replicas"]
+    check_scene_names("melting.replicas.scenes", replicas["scenes"], config)
     for name in replicas["scenes"]:
-        if name not in config.get("scenes", {}):
-            refuse(
-                f"config error at 'melting.replicas.scenes': {name!r} is not a scene; "
-                f"scenes are {list(config.get('scenes', {}))}"
-            )
         for cells in replicas["cells"]:
             check_box(
                 "melting.replicas.cells", {**config["scenes"][name], "cells": cells}
@@ -95,12 +91,27 @@ def check_config(config):
 
 def check_scene(key, scene):
     """Relations between a scene's keys: the stride divides the run, the box exceeds 2h."""
-    if scene["steps"] % scene["stride"]:
-        refuse(
-            f"config error at '{key}.stride': must divide steps ({scene['steps']}), "
-            f"got {scene['stride']}"
-        )
+    check_stride(key, scene)
     check_box(f"{key}.cells", scene)
+
+
+def check_stride(key, run):
+    """A run's stride (steps between saved frames) must divide its steps."""
+    if run["steps"] % run["stride"]:
+        refuse(
+            f"config error at '{key}.stride': must divide steps ({run['steps']}), "
+            f"got {run['stride']}"
+        )
+
+
+def check_scene_names(key, names, config):
+    """Every name listed under key must be a scene of the config."""
+    for name in names:
+        if name not in config.get("scenes", {}):
+            refuse(
+                f"config error at '{key}': {name!r} is not a scene; "
+                f"scenes are {list(config.get('scenes', {}))}"
+            )
 
 
 def check_divides(key, step, total, total_name):
@@ -117,12 +128,7 @@ def check_speed_accuracy(config):
     the stress-free lattice; the cost box exceeds 2h."""
     study = config.get("accuracy_vs_cost")
     if study:
-        for name in study["scenes"]:
-            if name not in config.get("scenes", {}):
-                refuse(
-                    f"config error at 'accuracy_vs_cost.scenes': {name!r} is not a scene; "
-                    f"scenes are {list(config.get('scenes', {}))}"
-                )
+        check_scene_names("accuracy_vs_cost.scenes", study["scenes"], config)
         frame = study["frame_time"]
         for dt in [*study["dts"], study["reference_dt"], 2 * study["reference_dt"]]:
             check_divides("accuracy_vs_cost.dts", dt, frame, "frame_time")
@@ -151,14 +157,19 @@ def check_speed_accuracy(config):
 
 
 def check_free_surfaces(study):
-    """The drops' stride divides their run; every margin leaves a gap of at least 2h."""
+    """The drops' stride divides their run; every margin leaves a gap of at least 2h; the
+    a_grad lists hold what the claims compare (0 for the drops, and a value > 0)."""
     if not study:
         return
-    if study["drops"]["steps"] % study["drops"]["stride"]:
-        refuse(
-            "config error at 'free_surfaces.drops.stride': must divide steps "
-            f"({study['drops']['steps']}), got {study['drops']['stride']}"
-        )
+    check_stride("free_surfaces.drops", study["drops"])
+    for key, need_zero in (("surface_tension", False), ("drops", True)):
+        values = study[key]["a_grad"]
+        if not any(a > 0 for a in values) or (need_zero and 0 not in values):
+            refuse(
+                f"config error at 'free_surfaces.{key}.a_grad': must hold "
+                + ("0 and " if need_zero else "")
+                + f"a value > 0 (the claims compare them), got {values}"
+            )
     for part in ("drops", "laplace"):
         if study[part]["margin"] < 2 * study[part]["h"]:
             refuse(
