@@ -1,5 +1,10 @@
 # The SPAM phase-stability study: Hoover & Hoover (2005), reproduced and extended.
 # Run `snakemake --cores 2`; the configuration is config/config.yaml (schema: config/schema.yaml).
+# Every figure and validation table comes from one registry, spamcore/report/figures.py.
+
+from snakemake.utils import min_version
+
+min_version("9.0")
 
 
 include: "workflow/rules/common.smk"
@@ -9,7 +14,7 @@ include: "workflow/rules/lattice_dynamics.smk"
 include: "workflow/rules/stability.smk"
 include: "workflow/rules/speed_accuracy.smk"
 include: "workflow/rules/free_surfaces.smk"
-include: "workflow/rules/validation.smk"
+include: "workflow/rules/figures.smk"
 
 
 report: "workflow/report/workflow.rst"

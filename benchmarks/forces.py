@@ -29,8 +29,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import lammps_eam  # noqa: E402
 import numpy_reference  # noqa: E402
 
-from spamcore import dynamics, integrators, kernels, neighbours, potentials, system  # noqa: E402
-from spamcore.timing import best_time  # noqa: E402
+from spamcore.core import dynamics, integrators, kernels, neighbours, potentials, system  # noqa: E402
+from spamcore.core.potentials import Coefficients  # noqa: E402
+from spamcore.studies.timing import best_time  # noqa: E402
 
 CELLS = [(4, 3), (8, 6), (16, 12), (32, 24), (64, 48), (128, 117)]
 H, SKIN, MASS, DT = 3.0, 0.3, 1.0, 0.05
@@ -49,11 +50,11 @@ class Scene:
         self.kernel, self.n = kernel, len(self.start.masses)
         rho0 = dynamics.stress_free_rho0(self.start, kernel, H)
         a_grad, a_curv = TERMS[terms]
-        self.pot = dynamics.DensityPotential(kernel, H, 1.0, a_grad, rho0, a_curv)
+        self.pot = dynamics.DensityPotential(kernel, H, Coefficients(1.0, a_grad, a_curv), rho0)
         self.ii, self.jj = neighbours.pair_list(self.start.positions, self.start.box, H + SKIN)
         self.force = np.empty_like(self.start.positions)
         self.args = (self.start.positions, self.start.box, self.start.masses, self.ii, self.jj,
-                     kernels.kernel_id(kernel), H, self.pot.coefficients, self.pot.rho0,
+                     kernels.kernel(kernel).id, H, self.pot.coefficients.array(), self.pot.rho0,
                      self.force, potentials.pair_workspace(self.ii.size))
 
     def forces(self):
@@ -89,23 +90,24 @@ def row(code, terms, scene, us, **extra):
 
 def numpy_row(scene, terms):
     a_grad = TERMS[terms][0]
-    args = (scene.start.positions, scene.start.box, MASS, scene.kernel, H, 1.0, a_grad,
-            scene.pot.rho0)
-    energy, force = numpy_reference.energy_and_forces(*args)
+    args = (scene.start.positions, scene.start.box, scene.kernel, H)
+    kwargs = {"mass": MASS, "a_rho": 1.0, "a_grad": a_grad, "rho0": scene.pot.rho0}
+    energy, force = numpy_reference.energy_and_forces(*args, **kwargs)
     e_ref, f_ref = scene.forces()
     diff = disagreement(force, f_ref)
     if diff > AGREEMENT or abs(energy - e_ref) > AGREEMENT * abs(e_ref):
         raise RuntimeError(f"numpy reference disagrees: forces {diff:.2e}, energy "
                            f"{energy!r} against {e_ref!r}")
-    us = 1e6 * best_time(lambda: numpy_reference.energy_and_forces(*args), 1.0, 3) / scene.n
+    us = 1e6 * best_time(lambda: numpy_reference.energy_and_forces(*args, **kwargs), 1.0,
+                         3) / scene.n
     return row("numpy_reference", terms, scene, us, force_rel_diff=diff)
 
 
 def lammps_row(lammps, scene, workdir, steps):
     table = Path(workdir) / f"{scene.kernel}.setfl"
-    lammps_eam.setfl(table, scene.kernel, H, MASS, 1.0, scene.pot.rho0)
-    sim = lammps_eam.Lammps(lammps, table, scene.start.positions, scene.start.box, MASS, SKIN,
-                            Path(workdir) / "log.lammps")
+    lammps_eam.setfl(table, scene.kernel, H, mass=MASS, a_rho=1.0, rho0=scene.pot.rho0)
+    sim = lammps_eam.Lammps(lammps, table, scene.start.positions, scene.start.box, mass=MASS,
+                            skin=SKIN, log=Path(workdir) / "log.lammps")
     try:
         energy, force = sim.energy_and_forces()
         e_ref, f_ref = scene.forces()

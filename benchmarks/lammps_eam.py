@@ -14,7 +14,7 @@ import sys
 
 import numpy as np
 
-from spamcore import kernels
+from spamcore.core import kernels
 
 
 def import_lammps():
@@ -29,7 +29,7 @@ def import_lammps():
     return lammps
 
 
-def setfl(path, kernel, h, mass, a_rho, rho0, points=20000, rho_max=3.0):
+def setfl(path, kernel, h, *, mass, a_rho, rho0, points=20000, rho_max=3.0):
     """Write the eam/alloy file of Φ_ρ: `points` samples of F on [0, rho_max] and of f on
     [0, h]."""
     r = np.linspace(0.0, h, points)
@@ -54,7 +54,7 @@ def setfl(path, kernel, h, mass, a_rho, rho0, points=20000, rho_max=3.0):
 class Lammps:
     """A 2D periodic LAMMPS system of the given particles under the EAM table."""
 
-    def __init__(self, lammps, table, positions, box, mass, skin, log):
+    def __init__(self, lammps, table, positions, box, *, mass, skin, log):
         self.log = log
         self.lmp = lammps.lammps(cmdargs=["-log", str(log), "-screen", "none", "-nocite"])
         n = len(positions)

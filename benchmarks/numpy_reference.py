@@ -30,7 +30,7 @@ def smooth(q, h):
 KERNELS = {"lucy": lucy, "smooth": smooth}
 
 
-def energy_and_forces(pos, box, mass, kernel, h, a_rho, a_grad, rho0):
+def energy_and_forces(pos, box, kernel, h, *, mass, a_rho, a_grad, rho0):
     """(Φ_ρ + Φ_∇ρ, forces (N, 2)) by all pairs."""
     d = pos[:, None, :] - pos[None, :, :]
     d -= box * np.round(d / box)

@@ -14,14 +14,14 @@ properties:
         type: array
         minItems: 1
         uniqueItems: true
-        items: {type: string, enum: [lucy, smooth]}
+        items: {$ref: "#/$defs/kernel"}
         default: [lucy, smooth]
       lattices:
         description: lattices (all at number density 1)
         type: array
         minItems: 1
         uniqueItems: true
-        items: {type: string, enum: [square, triangular, hexagonal]}
+        items: {$ref: "#/$defs/lattice"}
         default: [square, triangular, hexagonal]
       h:
         description: evenly spaced grid of the range h of the weight function
@@ -143,7 +143,7 @@ properties:
         type: array
         minItems: 1
         uniqueItems: true
-        items: {type: string, enum: [lucy, smooth]}
+        items: {$ref: "#/$defs/kernel"}
       dts:
         type: array
         minItems: 2
@@ -163,17 +163,17 @@ properties:
         type: array
         minItems: 1
         uniqueItems: true
-        items: {type: string, enum: [rk4, verlet]}
+        items: {$ref: "#/$defs/stable_integrator"}
       potentials:
         type: array
         minItems: 1
         uniqueItems: true
-        items: {type: string, enum: [rho, rho_grad, rho_curv, rho_grad_curv]}
+        items: {$ref: "#/$defs/potential"}
       kernels:
         type: array
         minItems: 1
         uniqueItems: true
-        items: {type: string, enum: [lucy, smooth]}
+        items: {$ref: "#/$defs/kernel"}
       coefficients:
         $ref: "#/$defs/term_coefficients"
         required: [rho, grad, curv]
@@ -209,7 +209,7 @@ properties:
         type: array
         minItems: 1
         uniqueItems: true
-        items: {type: string, enum: [rk4, verlet, rk2]}
+        items: {$ref: "#/$defs/integrator"}
       dts:
         description: time steps, each dividing frame_time
         type: array
@@ -237,7 +237,7 @@ properties:
         type: array
         minItems: 1
         items: {type: number, exclusiveMinimum: 0}
-      cost_lattice: {type: string, enum: [square, triangular, hexagonal]}
+      cost_lattice: {$ref: "#/$defs/lattice"}
       cost_cells: {$ref: "#/$defs/cells"}
       coefficients: {$ref: "#/$defs/term_coefficients"}
   free_surfaces:
@@ -255,12 +255,12 @@ properties:
             type: array
             minItems: 1
             uniqueItems: true
-            items: {type: string, enum: [square, triangular, hexagonal]}
+            items: {$ref: "#/$defs/lattice"}
           kernels:
             type: array
             minItems: 1
             uniqueItems: true
-            items: {type: string, enum: [lucy, smooth]}
+            items: {$ref: "#/$defs/kernel"}
           h:
             type: array
             minItems: 1
@@ -281,9 +281,9 @@ properties:
         required: [lattice, cells, kernel, h, a_grad, margin, kinetic_energy, friction, dt,
                    steps, stride, seed]
         properties:
-          lattice: {type: string, enum: [square, triangular, hexagonal]}
+          lattice: {$ref: "#/$defs/lattice"}
           cells: {$ref: "#/$defs/cells"}
-          kernel: {type: string, enum: [lucy, smooth]}
+          kernel: {$ref: "#/$defs/kernel"}
           h: {type: number, exclusiveMinimum: 0}
           a_grad:
             type: array
@@ -302,8 +302,8 @@ properties:
         additionalProperties: false
         required: [lattice, kernel, h, a_grad, radii, margin]
         properties:
-          lattice: {type: string, enum: [square, triangular, hexagonal]}
-          kernel: {type: string, enum: [lucy, smooth]}
+          lattice: {$ref: "#/$defs/lattice"}
+          kernel: {$ref: "#/$defs/kernel"}
           h: {type: number, exclusiveMinimum: 0}
           a_grad: {type: number, exclusiveMinimum: 0}
           radii:
@@ -318,12 +318,12 @@ properties:
     additionalProperties: false
     default: {}
     properties:
-      kernel: {type: string, enum: [lucy, smooth], default: lucy}
+      kernel: {$ref: "#/$defs/kernel", default: lucy}
       lattices:
         type: array
         minItems: 1
         uniqueItems: true
-        items: {type: string, enum: [square, triangular, hexagonal]}
+        items: {$ref: "#/$defs/lattice"}
         default: [square, triangular, hexagonal]
       h:
         type: object
@@ -359,20 +359,27 @@ properties:
             triangular: {$ref: "#/$defs/cells"}
             hexagonal: {$ref: "#/$defs/cells"}
 $defs:
+  # The allowed names of these four come from the registries of spamcore.core
+  # (spamcore.config.with_registries): a new weight function is accepted at once.
+  kernel: {description: "a weight function of spamcore.core.kernels.KERNELS"}
+  lattice: {description: "a lattice of spamcore.core.lattices.LATTICES"}
+  integrator: {description: "an integrator of spamcore.core.integrators.INTEGRATORS"}
+  stable_integrator: {description: "an integrator with a stable interval (rk4, verlet)"}
+  potential: {description: "the terms switched on, of spamcore.core.potentials.POTENTIALS"}
   scene:
     type: object
     additionalProperties: false
     required: [lattice, cells, kernel, h, mass, coefficients, integrator, dt, steps, stride,
                seed, displacement_rms, skin]
     properties:
-      lattice: {type: string, enum: [square, triangular, hexagonal]}
+      lattice: {$ref: "#/$defs/lattice"}
       cells:
         description: rectangular cells nx, ny (the box must exceed 2h both ways)
         type: array
         items: {type: integer, minimum: 1}
         minItems: 2
         maxItems: 2
-      kernel: {type: string, enum: [lucy, smooth]}
+      kernel: {$ref: "#/$defs/kernel"}
       h: {type: number, exclusiveMinimum: 0, description: range of the weight function}
       mass: {type: number, exclusiveMinimum: 0}
       coefficients: {$ref: "#/$defs/term_coefficients"}
@@ -380,7 +387,7 @@ $defs:
         description: target density; null for the perfect lattice's site density
         type: [number, "null"]
         exclusiveMinimum: 0
-      integrator: {type: string, enum: [rk4, verlet, rk2]}
+      integrator: {$ref: "#/$defs/integrator"}
       dt: {type: number, exclusiveMinimum: 0, description: time step}
       steps: {type: integer, minimum: 1, description: number of time steps}
       stride: {type: integer, minimum: 1, description: steps between saved frames}

@@ -9,6 +9,8 @@ import tempfile
 from contextlib import contextmanager
 from pathlib import Path
 
+import xarray as xr
+
 
 @contextmanager
 def atomic_path(path):
@@ -67,3 +69,9 @@ def save_figure(fig, paths, provenance=None):
         fmt = Path(path).suffix.lstrip(".")
         with atomic_path(path) as tmp:
             fig.savefig(tmp, format=fmt, metadata=figure_metadata(fmt, provenance or {}))
+
+
+def load_dataset(path):
+    """A netCDF Dataset read fully into memory (the file is closed again)."""
+    with xr.open_dataset(path) as ds:
+        return ds.load()

@@ -1,7 +1,10 @@
-"""Provenance attributes recorded on every output: code version, git state, config."""
+"""Provenance attributes recorded on every output: code version, git state, settings."""
 
+import dataclasses
 import json
 import subprocess
+
+import numpy as np
 
 from spamcore import __version__
 
@@ -23,14 +26,30 @@ def git_state(cwd=None):
     return commit, "true" if status else "false"
 
 
-def provenance(config, rule=None, cwd=None):
-    """Attributes: spamcore_version, git_commit, git_dirty, config (JSON), snakemake_rule."""
+def plain(value):
+    """Settings as JSON-ready values: dataclasses as dicts, tuples as lists, NumPy as Python."""
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        return plain({f.name: getattr(value, f.name) for f in dataclasses.fields(value)})
+    if isinstance(value, dict):
+        return {str(k): plain(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [plain(v) for v in value]
+    if isinstance(value, np.ndarray):
+        return plain(value.tolist())
+    if isinstance(value, np.generic):
+        return value.item()
+    return value
+
+
+def provenance(settings, rule=None, cwd=None):
+    """Attributes: spamcore_version, git_commit, git_dirty, config (the settings as JSON),
+    snakemake_rule."""
     commit, dirty = git_state(cwd)
     attrs = {
         "spamcore_version": __version__,
         "git_commit": commit,
         "git_dirty": dirty,
-        "config": json.dumps(config, sort_keys=True),
+        "config": json.dumps(plain(settings), sort_keys=True),
     }
     if rule is not None:
         attrs["snakemake_rule"] = rule

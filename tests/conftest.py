@@ -10,12 +10,21 @@ import pytest
 import xarray as xr
 import yaml
 
+from spamcore import config as study_config
+
 ROOT = Path(__file__).resolve().parents[1]
 TINY_SCENE = {
     "lattice": "hexagonal", "cells": [4, 3], "kernel": "lucy", "h": 3.0, "mass": 1.0,
     "coefficients": {"rho": 1.0, "grad": 0.0}, "rho0": None, "integrator": "rk4",
     "dt": 0.05, "steps": 400, "stride": 100, "seed": 1, "displacement_rms": 0.02, "skin": 0.3,
 }
+
+
+def typed_scene(**changes):
+    """The tiny scene as a `config.Scene`, with some keys replaced (plain values)."""
+    return study_config.build(study_config.Scene, {**TINY_SCENE, **changes})
+
+
 TINY_CONFIG = {
     "lattice_sums": {
         "kernels": ["lucy", "smooth"],
@@ -127,6 +136,14 @@ def tiny_run(tmp_path_factory):
     work = copy_workflow(tmp_path_factory.mktemp("tiny_run"))
     write_config(work, TINY_CONFIG)
     snakemake(work)
+    return work
+
+
+@pytest.fixture
+def finished(tiny_run, tmp_path):
+    """A copy of the finished tiny run (results, logs and Snakemake's records), to edit."""
+    work = tmp_path / "finished"
+    shutil.copytree(tiny_run, work, symlinks=True)
     return work
 
 

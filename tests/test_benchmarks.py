@@ -10,7 +10,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
 import lammps_eam  # noqa: E402
 import numpy_reference  # noqa: E402
 
-from spamcore import dynamics, kernels, system  # noqa: E402
+from spamcore.core import dynamics, kernels, system  # noqa: E402
+from spamcore.core.potentials import Coefficients  # noqa: E402
 
 
 @pytest.mark.parametrize("kernel", ["lucy", "smooth"])
@@ -18,10 +19,10 @@ from spamcore import dynamics, kernels, system  # noqa: E402
 def test_numpy_reference_matches_spamcore(kernel, a_grad):
     s = system.perturbed_lattice("hexagonal", (4, 3), 0.05, 3)
     rho0 = dynamics.stress_free_rho0(s, kernel, 3.0)
-    pot = dynamics.DensityPotential(kernel, 3.0, 1.0, a_grad, rho0)
+    pot = dynamics.DensityPotential(kernel, 3.0, Coefficients(1.0, a_grad), rho0)
     energies, force = pot.energy_and_forces(s.positions, s.box, s.masses)
-    energy, ref = numpy_reference.energy_and_forces(s.positions, s.box, 1.0, kernel, 3.0, 1.0,
-                                                    a_grad, rho0)
+    energy, ref = numpy_reference.energy_and_forces(s.positions, s.box, kernel, 3.0, mass=1.0,
+                                                    a_rho=1.0, a_grad=a_grad, rho0=rho0)
     assert energy == pytest.approx(sum(energies.values()), rel=1e-12)
     np.testing.assert_allclose(ref, force, rtol=0, atol=1e-12 * np.abs(force).max())
 
@@ -29,7 +30,7 @@ def test_numpy_reference_matches_spamcore(kernel, a_grad):
 def test_eam_table_holds_the_density_potential(tmp_path):
     """The setfl file: header, F(ρ̄) = ½(ρ̄ + m w(0) − ρ0)² and f(r) = m w(r) on their grids."""
     path = tmp_path / "lucy.setfl"
-    lammps_eam.setfl(path, "lucy", 3.0, 1.0, 1.0, 0.9, points=101, rho_max=2.0)
+    lammps_eam.setfl(path, "lucy", 3.0, mass=1.0, a_rho=1.0, rho0=0.9, points=101, rho_max=2.0)
     lines = path.read_text().splitlines()
     assert lines[3] == "1 X"
     n_rho, d_rho, n_r, dr, cut = lines[4].split()

@@ -3,13 +3,14 @@
 import numpy as np
 import pytest
 
-from spamcore import analysis, dynamics, integrators, system
+from spamcore.core import analysis, dynamics, integrators, system
+from spamcore.core.potentials import Coefficients
 
 
 def _scene(rms=0.05, a_grad=1.0, kernel="smooth", seed=2):
     s = system.perturbed_lattice("hexagonal", (4, 3), rms, seed)
     rho0 = dynamics.stress_free_rho0(s, kernel, 3.0)
-    return s, dynamics.DensityPotential(kernel, 3.0, 1.0, a_grad, rho0)
+    return s, dynamics.DensityPotential(kernel, 3.0, Coefficients(1.0, a_grad), rho0)
 
 
 def test_initial_displacements():
@@ -45,7 +46,7 @@ def test_convergence_order(integrator, order, energy_order, largest_dt):
     assert energy_order[0] <= energy_slope <= energy_order[1]
 
 
-@pytest.mark.parametrize("integrator", integrators.INTEGRATORS)
+@pytest.mark.parametrize("integrator", list(integrators.INTEGRATORS))
 def test_momentum_is_conserved(integrator):
     s, pot = _scene(rms=0.1)
     s.velocities[:] = np.random.default_rng(3).normal(0, 0.01, s.velocities.shape)
@@ -55,7 +56,7 @@ def test_momentum_is_conserved(integrator):
     assert np.abs(p - p0).max() < 1e-15
 
 
-@pytest.mark.parametrize("integrator", integrators.INTEGRATORS)
+@pytest.mark.parametrize("integrator", list(integrators.INTEGRATORS))
 def test_perfect_lattice_stays_at_rest(integrator):
     s, pot = _scene(rms=0.0)
     traj = dynamics.simulate(s, pot, integrator, 0.05, 1000, 1000)
@@ -126,6 +127,16 @@ def test_diagnostics():
     assert np.isnan(analysis.melting_time(np.arange(3.0), [0, 0.05, 0.02], 1.0, 0.1))
     t = np.linspace(0, 10, 50)
     assert analysis.energy_error_growth(t, 1e-6 * t**1.5) == pytest.approx(1.5, abs=1e-9)
+    e = np.array([-2.0, -2.002, -1.999])
+    np.testing.assert_allclose(analysis.energy_error(e), [0.0, -1e-3, 5e-4], atol=1e-15)
+    assert analysis.largest_energy_error(e) == pytest.approx(1e-3, rel=1e-12)
+
+
+def test_whole_steps():
+    assert dynamics.whole_steps(2000.0, 0.05) == 40000
+    assert dynamics.whole_steps(0.4, 0.0125, "frame_time") == 32
+    with pytest.raises(ValueError, match="dt = 0.3 must divide frame_time = 0.4"):
+        dynamics.whole_steps(0.4, 0.3, "frame_time")
 
 
 def test_progress_is_reported_every_tenth_even_with_a_long_stride():

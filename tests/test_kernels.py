@@ -1,14 +1,15 @@
-"""Weight functions: normalisation, compact support, analytic derivatives, κ integral."""
+"""Weight functions: every registry entry normalised, compactly supported, its analytic
+derivatives against finite differences, its continuity at r = h, its Einstein integral."""
 
 import numpy as np
 import pytest
 from numba import njit
 from scipy.integrate import quad
 
-from spamcore import kernels
-from spamcore.lattice_sums import einstein_constant_quadrature
+from spamcore.core import kernels
+from spamcore.theory.lattice_sums import einstein_constant_quadrature
 
-KERNELS = kernels.KERNELS
+KERNELS = list(kernels.KERNELS)
 
 
 @pytest.mark.parametrize("kernel", KERNELS)
@@ -39,22 +40,23 @@ def test_derivatives_match_finite_differences(kernel, order):
     np.testing.assert_allclose(analytic, fd, rtol=0, atol=1e-7 * scale)
 
 
-def test_continuity_at_range():
-    """Lucy has two continuous derivatives at r = h, the smoother function three."""
-    h = 2.5
-    for n in range(3):
-        assert kernels.weight("lucy", h * (1 - 1e-12), h, n) == pytest.approx(0, abs=1e-9)
-    assert abs(kernels.weight("lucy", h * (1 - 1e-12), h, 3)) > 1e-3  # w‴ jumps
-    for n in range(4):
-        assert kernels.weight("smooth", h * (1 - 1e-12), h, n) == pytest.approx(0, abs=1e-9)
+@pytest.mark.parametrize("kernel", KERNELS)
+def test_continuity_at_range_is_what_the_registry_says(kernel):
+    """Lucy has two continuous derivatives at r = h, the smoother function three: the
+    derivatives up to the entry's `continuity` vanish at h, the next one (if ≤ 3) jumps."""
+    h, continuity = 2.5, kernels.kernel(kernel).continuity
+    for n in range(min(continuity, 3) + 1):
+        assert kernels.weight(kernel, h * (1 - 1e-12), h, n) == pytest.approx(0, abs=1e-9)
+    if continuity < 3:
+        assert abs(kernels.weight(kernel, h * (1 - 1e-12), h, continuity + 1)) > 1e-3
 
 
-def test_maximum_at_origin():
-    for kernel in KERNELS:
-        r = np.linspace(0, 3, 301)
-        w = kernels.weight(kernel, r, 3.0)
-        assert np.argmax(w) == 0 and np.all(np.diff(w) <= 0)
-        assert kernels.weight(kernel, 0.0, 3.0, 1) == 0.0  # smooth at the origin
+@pytest.mark.parametrize("kernel", KERNELS)
+def test_maximum_at_origin(kernel):
+    r = np.linspace(0, 3, 301)
+    w = kernels.weight(kernel, r, 3.0)
+    assert np.argmax(w) == 0 and np.all(np.diff(w) <= 0)
+    assert kernels.weight(kernel, 0.0, 3.0, 1) == 0.0  # smooth at the origin
 
 
 def test_vectorised_shape_and_scalar():
@@ -63,16 +65,20 @@ def test_vectorised_shape_and_scalar():
     assert kernels.weight("lucy", 1.0, 3.0).shape == ()
 
 
-def test_callable_from_numba():
+@pytest.mark.parametrize("kernel", KERNELS)
+def test_the_numba_dispatch_calls_each_entry_by_its_number(kernel):
+    entry = kernels.kernel(kernel)
+
     @njit
-    def total(h):
+    def total(kid, h):
         s = 0.0
         for k in range(10):
-            s += kernels.derivatives(kernels.SMOOTH, 0.1 * k, h)[0]
+            s += kernels.derivatives(kid, 0.1 * k, h)[0]
         return s
 
-    expected = kernels.weight("smooth", 0.1 * np.arange(10), 2.0).sum()
-    assert total(2.0) == pytest.approx(expected, rel=1e-14)
+    direct = sum(entry.function(0.1 * k, 2.0)[0] for k in range(10))
+    assert total(entry.id, 2.0) == pytest.approx(direct, rel=1e-14)
+    assert [k.id for k in kernels.KERNELS.values()] == list(range(len(KERNELS)))
 
 
 def test_unknown_kernel_is_refused():

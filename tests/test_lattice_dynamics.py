@@ -3,22 +3,23 @@
 import numpy as np
 import pytest
 
-from spamcore import dynamics, elastic, kernels, lattice_dynamics, lattice_sums, lattices, system
+from spamcore.core import dynamics, kernels, lattices, system
+from spamcore.core.potentials import Coefficients
+from spamcore.theory import elastic, lattice_dynamics, lattice_sums
 
-POTENTIALS = {"rho": (1.0, 0.0, 0.0), "rho_grad": (1.0, 1.0, 0.0), "rho_curv": (1.0, 0.0, 1.0),
-              "rho_grad_curv": (1.0, 1.0, 1.0)}
+POTENTIALS = {p: Coefficients(1.0, 1.0, 1.0).switched(p)
+              for p in ("rho", "rho_grad", "rho_curv", "rho_grad_curv")}
 SMALL = {"square": (6, 6), "triangular": (6, 4), "hexagonal": (4, 3)}
 
 
 @pytest.mark.parametrize("lattice", lattices.LATTICES)
 @pytest.mark.parametrize("potential", ["rho", "rho_grad_curv"])
-@pytest.mark.parametrize("kernel", kernels.KERNELS)
+@pytest.mark.parametrize("kernel", list(kernels.KERNELS))
 def test_hessian_matches_finite_differences_of_forces(lattice, potential, kernel):
     h, cells = 2.6, lattices.cells_for_range(lattice, 2.6)
-    a_rho, a_grad, a_curv = POTENTIALS[potential]
     start = system.perturbed_lattice(lattice, cells, 0.0, 0)
     rho0 = dynamics.stress_free_rho0(start, kernel, h)
-    pot = dynamics.DensityPotential(kernel, h, a_rho, a_grad, rho0, a_curv)
+    pot = dynamics.DensityPotential(kernel, h, POTENTIALS[potential], rho0)
     hess = lattice_dynamics.hessian(lattice, cells, kernel, h, POTENTIALS[potential])
     eps, sites = 1e-6, start.lattice_sites
     for col in np.random.default_rng(1).choice(2 * len(sites), 6, replace=False):

@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from spamcore import kernels, lattice_sums, lattices
+from spamcore.core import kernels, lattices
+from spamcore.theory import lattice_sums
 
 
 def brute_force(name, kernel, h, mass=1.0):

@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from spamcore import lattice_sums, lattices, neighbours
+from spamcore.core import lattices, neighbours
+from spamcore.theory import lattice_sums
 
 NEAREST = {"square": 4, "triangular": 6, "hexagonal": 3}
 
@@ -41,6 +42,11 @@ def test_cells_for_range_exceeds_2h(name):
         nx, ny = lattices.cells_for_range(name, h)
         _, box = lattices.positions(name, nx, ny)
         assert np.all(box > 2 * h)
+
+
+def test_registry_entries_are_read_only():
+    with pytest.raises(ValueError):
+        lattices.lattice("square").basis[0, 0] = 3.0
 
 
 def test_bad_lattice_and_cells():

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from spamcore import neighbours
+from spamcore.core import neighbours
 
 
 def _as_set(ii, jj):
@@ -19,7 +19,7 @@ def test_against_brute_force(box, cutoff):
     # particles pressed against the box edges, where images matter
     pos[:20, 0] = rng.choice([0.0, 1e-12, box[0] - 1e-12], 20)
     pos[20:40, 1] = rng.choice([0.0, box[1] * (1 - 1e-15)], 20)
-    fast = _as_set(*neighbours.pair_list(pos, box, cutoff))
+    fast = _as_set(*neighbours.pair_list(pos, np.array(box), cutoff))
     slow = _as_set(*neighbours.brute_force_pair_list(pos, box, cutoff))
     assert fast == slow
     assert all(i < j for i, j in fast)
@@ -53,3 +53,9 @@ def test_minimum_image():
     assert neighbours.minimum_image(4.9, 10.0) == pytest.approx(4.9)
     assert neighbours.minimum_image(5.1, 10.0) == pytest.approx(-4.9)
     assert neighbours.minimum_image(-9.5, 10.0) == pytest.approx(0.5)
+
+
+def test_minimum_image_of_arrays_broadcasts_over_the_box():
+    d = np.array([[[4.9, 5.1], [-9.5, 0.2]]])
+    np.testing.assert_allclose(neighbours.minimum_image(d, np.array([10.0, 4.0])),
+                               [[[4.9, 1.1], [0.5, 0.2]]], atol=1e-12)

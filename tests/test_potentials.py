@@ -3,10 +3,11 @@
 import numpy as np
 import pytest
 
-from spamcore import dynamics, kernels, lattices, system
+from spamcore.core import dynamics, kernels, lattices, system
+from spamcore.core.potentials import Coefficients
 
-COEFFS = {"rho": (1.0, 0.0, 0.0), "grad": (0.0, 1.0, 0.0), "curv": (0.0, 0.0, 1.0),
-          "all": (0.7, 1.3, 0.9)}
+COEFFS = {"rho": Coefficients(1.0, 0.0, 0.0), "grad": Coefficients(0.0, 1.0, 0.0),
+          "curv": Coefficients(0.0, 0.0, 1.0), "all": Coefficients(0.7, 1.3, 0.9)}
 
 
 def _system(lattice, h, rms=0.08, seed=4):
@@ -31,19 +32,19 @@ def brute_force_energy(positions, box, masses, potential):
     rxx = (masses * (w2 * e[..., 0] ** 2 + t * e[..., 1] ** 2)).sum(axis=1)
     ryy = (masses * (w2 * e[..., 1] ** 2 + t * e[..., 0] ** 2)).sum(axis=1)
     rxy = (masses * (w2 - t) * e[..., 0] * e[..., 1]).sum(axis=1)
-    return {"rho": 0.5 * potential.a_rho * np.sum((rho - potential.rho0) ** 2),
-            "grad": 0.5 * potential.a_grad * np.sum(grad**2),
-            "curv": potential.a_curv * np.sum(0.5 * (rxx - ryy) ** 2 + 2 * rxy**2)}
+    c = potential.coefficients
+    return {"rho": 0.5 * c.rho * np.sum((rho - potential.rho0) ** 2),
+            "grad": 0.5 * c.grad * np.sum(grad**2),
+            "curv": c.curv * np.sum(0.5 * (rxx - ryy) ** 2 + 2 * rxy**2)}
 
 
 @pytest.mark.parametrize("lattice", lattices.LATTICES)
-@pytest.mark.parametrize("kernel", kernels.KERNELS)
+@pytest.mark.parametrize("kernel", list(kernels.KERNELS))
 @pytest.mark.parametrize("terms", list(COEFFS))
 def test_forces_are_minus_the_energy_gradient(lattice, kernel, terms):
     h = 2.3
     s = _system(lattice, h)
-    a_rho, a_grad, a_curv = COEFFS[terms]
-    pot = dynamics.DensityPotential(kernel, h, a_rho, a_grad, rho0=1.01, a_curv=a_curv)
+    pot = dynamics.DensityPotential(kernel, h, COEFFS[terms], rho0=1.01)
     _, force = pot.energy_and_forces(s.positions, s.box, s.masses)
     eps = 1e-6
     rng = np.random.default_rng(0)
@@ -61,17 +62,17 @@ def test_forces_are_minus_the_energy_gradient(lattice, kernel, terms):
 def test_newtons_third_law_and_zero_total_force(lattice):
     s = _system(lattice, 3.0, rms=0.15)
     s.masses[:] = np.random.default_rng(1).uniform(0.5, 2.0, len(s.masses))
-    pot = dynamics.DensityPotential("smooth", 3.0, 1.0, 1.0, rho0=0.9, a_curv=1.0)
+    pot = dynamics.DensityPotential("smooth", 3.0, Coefficients(1.0, 1.0, 1.0), rho0=0.9)
     _, force = pot.energy_and_forces(s.positions, s.box, s.masses)
     assert np.abs(force.sum(axis=0)).max() < 1e-14 * np.abs(force).max() * len(force)
     assert np.abs(force).max() > 1e-3
 
 
 @pytest.mark.parametrize("lattice", lattices.LATTICES)
-@pytest.mark.parametrize("kernel", kernels.KERNELS)
+@pytest.mark.parametrize("kernel", list(kernels.KERNELS))
 def test_energy_matches_brute_force(lattice, kernel):
     s = _system(lattice, 2.7, rms=0.2)
-    pot = dynamics.DensityPotential(kernel, 2.7, 0.8, 1.2, rho0=1.0, a_curv=0.6)
+    pot = dynamics.DensityPotential(kernel, 2.7, Coefficients(0.8, 1.2, 0.6), rho0=1.0)
     fast, _ = pot.energy_and_forces(s.positions, s.box, s.masses)
     slow = brute_force_energy(s.positions, s.box, s.masses, pot)
     for term in ("rho", "grad", "curv"):
@@ -82,7 +83,7 @@ def test_energy_matches_brute_force(lattice, kernel):
 def test_perfect_lattice_has_no_force(lattice):
     s = _system(lattice, 3.0, rms=0.0)
     rho0 = dynamics.stress_free_rho0(s, "lucy", 3.0)
-    pot = dynamics.DensityPotential("lucy", 3.0, 1.0, 1.0, rho0, a_curv=1.0)
+    pot = dynamics.DensityPotential("lucy", 3.0, Coefficients(1.0, 1.0, 1.0), rho0)
     energies, force = pot.energy_and_forces(s.positions, s.box, s.masses)
     assert np.abs(force).max() < 1e-15
     assert max(energies.values()) < 1e-28
@@ -95,3 +96,12 @@ def test_box_shorter_than_2h_is_refused():
         pot.energy_and_forces(s.positions, s.box, s.masses)
     with pytest.raises(ValueError, match="shorter than 2h"):
         dynamics.simulate(s, pot, "rk4", 0.05, 10, 10)
+
+
+def test_a_potential_label_switches_its_terms_on():
+    c = Coefficients(0.7, 1.3, 0.9)
+    assert c.switched("rho") == Coefficients(0.7, 0.0, 0.0)
+    assert c.switched("rho_grad_curv") == c
+    assert c.switched("rho_curv").array().tolist() == [0.7, 0.0, 0.9]
+    with pytest.raises(ValueError, match="potential must be one of"):
+        c.switched("grad")

@@ -4,11 +4,15 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from spamcore import dynamics, kernels, lattices, surface_claims, surfaces, system
+from spamcore import config
+from spamcore.claims import surfaces as surface_claims
+from spamcore.core import dynamics, kernels, lattices, system
+from spamcore.core.potentials import Coefficients
+from spamcore.studies import surfaces
 
 
 def _slab(lattice="triangular", cells=(6, 6), a_grad=1.0, kernel="smooth", h=3.0):
-    potential = surfaces.bulk_potential(lattice, kernel, h, 1.0, a_grad)
+    potential = surfaces.bulk_potential(lattice, kernel, h, a_grad)
     pos, box = surfaces.slab(lattice, cells, 2 * h)
     return pos, box, np.ones(len(pos)), potential
 
@@ -66,7 +70,7 @@ def test_friction_damps_velocities_exactly():
     """A lone particle feels no force: with friction ζ its velocity is v0 e^{−ζ t}."""
     start = system.ParticleSystem(np.array([[3.0, 3.0]]), np.array([[0.2, -0.1]]),
                                   np.ones(1), np.array([7.0, 7.0]))
-    potential = dynamics.DensityPotential("lucy", 3.0, 1.0, 1.0, 0.5)
+    potential = dynamics.DensityPotential("lucy", 3.0, Coefficients(1.0, 1.0), 0.5)
     traj = dynamics.simulate(start, potential, "rk4", 0.05, 200, 100, friction=0.1)
     np.testing.assert_allclose(traj.velocities[-1], start.velocities * np.exp(-0.1 * 10.0),
                                rtol=1e-12)
@@ -83,8 +87,8 @@ def test_coincident_particles_add_density_and_no_force():
     rho = dynamics.site_density(pos, box, np.ones(3), "lucy", 3.0)
     w = kernels.weight("lucy", np.array([0.0, np.hypot(1.0, 0.5)]), 3.0)
     assert rho[0] == pytest.approx(2 * w[0] + w[1], rel=1e-14)
-    energies, force = dynamics.DensityPotential("lucy", 3.0, 1.0, 0.0, 1.0).energy_and_forces(
-        pos, box, np.ones(3))
+    energies, force = dynamics.DensityPotential("lucy", 3.0, Coefficients(1.0), 1.0
+                                                ).energy_and_forces(pos, box, np.ones(3))
     assert np.isfinite(force).all() and np.isfinite(list(energies.values())).all()
     np.testing.assert_allclose(force[0], force[1], rtol=1e-14)  # the same place, the same push
 
@@ -92,7 +96,7 @@ def test_coincident_particles_add_density_and_no_force():
 def test_bulk_pressure_is_minus_the_energy_derivative_per_area():
     """p = −de/da of a uniformly scaled periodic lattice, against a finite difference."""
     lattice, h = "triangular", 3.0
-    potential = surfaces.bulk_potential(lattice, "smooth", h, 1.0, 1.0)
+    potential = surfaces.bulk_potential(lattice, "smooth", h, 1.0)
     pos, box = lattices.positions(lattice, *lattices.cells_for_range(lattice, h))
     masses = np.ones(len(pos))
 
@@ -146,12 +150,14 @@ def _tension(gamma_without_grad):
 
 
 def test_surface_tension_claims_fail_on_a_tension_without_the_gradient():
-    status = {c.id: c.status for c in surface_claims.surface_tension_claims(_tension(0.0))}
+    status = {c.id: c.status for c in surface_claims.fig13_surface_tension(
+        {"surface_tension": _tension(0.0)})}
     assert status == {"surface_tension_with_gradient": "pass",
                       "no_surface_tension_without_gradient": "pass",
                       "relaxations_reach_force_tolerance": "pass",
                       "slab_thickness_converged": "pass"}
-    failing = {c.id: c.status for c in surface_claims.surface_tension_claims(_tension(1e-3))}
+    failing = {c.id: c.status for c in surface_claims.fig13_surface_tension(
+        {"surface_tension": _tension(1e-3)})}
     assert failing["no_surface_tension_without_gradient"] == "fail"
 
 
@@ -165,7 +171,10 @@ def test_laplace_claim_compares_the_fitted_surface_stress_with_gamma(stress, sta
 
 def test_drop_rounds_with_the_gradient_term():
     """A small patch relaxed with a_∇ = 1 is rounder than the square it started as."""
-    potential = surfaces.bulk_potential("square", "lucy", 3.0, 1.0, 1.0)
-    traj = surfaces.drop_run("square", (12, 12), 8.0, potential, 0.01, 0.01, 0.05, 400, 200, 1)
+    potential = surfaces.bulk_potential("square", "lucy", 3.0, 1.0)
+    drops = config.Drops(lattice="square", cells=(12, 12), kernel="lucy", h=3.0, a_grad=(1.0,),
+                         margin=8.0, kinetic_energy=0.01, friction=0.01, dt=0.05, steps=400,
+                         stride=200, seed=1)
+    traj = surfaces.drop_run(drops, potential)
     assert surfaces.shape_measures(traj.positions[-1], 1.0)["isoperimetric"] < 1.1 < 4 / np.pi
     assert traj.kinetic_energy[-1] < traj.kinetic_energy[0]

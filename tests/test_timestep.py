@@ -2,8 +2,13 @@
 
 import numpy as np
 import pytest
+from conftest import typed_scene
 
-from spamcore import convergence, dynamics, kernels, system, timestep, timestep_claims
+from spamcore import config
+from spamcore.claims import timestep as timestep_claims
+from spamcore.core import dynamics, integrators, kernels, system
+from spamcore.core.potentials import Coefficients
+from spamcore.studies import convergence, timestep
 
 H, R0 = 3.0, 1.5
 
@@ -14,7 +19,7 @@ def _oscillator(amplitude=1e-5):
     pos = np.array([[1.0, 3.5], [1.0 + R0 + amplitude, 3.5]])
     start = system.ParticleSystem(pos, np.zeros((2, 2)), np.ones(2), np.array([7.0, 7.0]))
     w0, w1 = kernels.weight("smooth", np.array([0.0, R0]), H)
-    potential = dynamics.DensityPotential("smooth", H, 1.0, 0.0, w0 + w1)
+    potential = dynamics.DensityPotential("smooth", H, Coefficients(1.0), w0 + w1)
     omega = 2.0 * abs(float(kernels.weight("smooth", np.array([R0]), H, 1)[0]))
     return start, potential, omega
 
@@ -23,9 +28,9 @@ def _oscillator(amplitude=1e-5):
 def test_search_finds_the_oscillator_limit(integrator):
     start, potential, omega = _oscillator()
     stable, unstable, runs = timestep.largest_stable_dt(
-        lambda dt: timestep.run_is_stable(start, potential, integrator, dt, 2000, 100.0),
+        lambda dt: timestep.run_is_stable(start, potential, integrator, dt, 2000, blowup=100.0),
         0.1, rtol=0.002)
-    limit = timestep.STABILITY_BOUNDARY[integrator] / omega
+    limit = integrators.integrator(integrator).stability_boundary / omega
     assert stable <= unstable <= stable * 1.002
     assert stable == pytest.approx(limit, rel=0.005)
     assert runs < 30
@@ -41,12 +46,12 @@ def test_search_brackets_a_known_boundary_from_either_side():
 
 def test_an_unstable_run_is_stopped_and_recorded():
     start, potential, omega = _oscillator(1e-3)
-    dt = 1.5 * timestep.STABILITY_BOUNDARY["verlet"] / omega
+    dt = 1.5 * integrators.integrator("verlet").stability_boundary / omega
     traj = dynamics.simulate(start, potential, "verlet", dt, 5000, 100, blowup=100.0,
                              raise_on_blowup=False)
     assert traj.status != "ok" and traj.failed_step < 5000
     assert np.all(np.isfinite(traj.positions)) and np.all(np.isfinite(traj.total_energy))
-    assert not timestep.run_is_stable(start, potential, "verlet", dt, 5000, 100.0)
+    assert not timestep.run_is_stable(start, potential, "verlet", dt, 5000, blowup=100.0)
 
 
 def test_rk2_has_no_stable_interval():
@@ -58,30 +63,35 @@ def test_rk2_has_no_stable_interval():
 
 
 def test_hessian_estimate_of_a_lattice_matches_the_bisection():
-    scene = {"lattice": "hexagonal", "cells": [4, 3], "kernel": "smooth", "h": 3.0,
-             "mass": 1.0, "coefficients": {"rho": 1.0, "grad": 1.0}, "rho0": None,
-             "integrator": "rk4", "dt": 0.05, "steps": 100, "stride": 100, "seed": 1,
-             "displacement_rms": 0.0002, "skin": 0.3}
-    ds = timestep.stability_sweep(scene, ["rk4"], ["rho_grad"], ["smooth"],
-                                  {"rho": 1.0, "grad": 1.0, "curv": 1.0}, 500, 100.0, 0.01,
-                                  0.0002)
+    scene = typed_scene(kernel="smooth", coefficients={"rho": 1.0, "grad": 1.0}, steps=100,
+                        displacement_rms=0.0002)
+    search = config.TimestepStability(
+        integrators=("rk4",), potentials=("rho_grad",), kernels=("smooth",),
+        coefficients=Coefficients(1.0, 1.0, 1.0), steps=500, blowup=100.0, rtol=0.01,
+        linear_rms=0.0002, scene=scene)
+    ds = timestep.stability_sweep(search)
     ratio = float((ds.dt_max_linear / ds.dt_estimate).squeeze())
     assert ratio == pytest.approx(1.0, abs=0.02)
     assert float(ds.dt_estimate.squeeze()) == pytest.approx(
-        timestep.STABILITY_BOUNDARY["rk4"] / timestep.largest_frequency(scene), rel=1e-12)
+        integrators.integrator("rk4").stability_boundary / timestep.largest_frequency(scene),
+        rel=1e-12)
     with pytest.raises(ValueError, match="stress-free"):
-        timestep.largest_frequency({**scene, "rho0": 1.0})
+        timestep.largest_frequency(scene.with_(rho0=1.0))
+
+
+def _sweep(dts):
+    return config.AccuracyVsCost(scenes=("s",), integrators=("rk4", "verlet", "rk2"), dts=dts,
+                                 duration=20.0, frame_time=0.4, horizon=20.0,
+                                 reference_dt=0.00625, required_energy_error=1e-4)
 
 
 def test_accuracy_against_cost_on_a_short_smooth_run():
-    scene = {"lattice": "hexagonal", "cells": [4, 3], "kernel": "smooth", "h": 3.0,
-             "mass": 1.0, "coefficients": {"rho": 1.0, "grad": 1.0}, "rho0": None,
-             "integrator": "rk4", "dt": 0.05, "steps": 100, "stride": 100, "seed": 2,
-             "displacement_rms": 0.05, "skin": 0.3}
-    ds = timestep.accuracy_vs_cost({"s": scene}, ["rk4", "verlet", "rk2"], [0.2, 0.1, 0.05],
-                                   20.0, 0.4, 20.0, 0.00625)
+    scene = typed_scene(kernel="smooth", coefficients={"rho": 1.0, "grad": 1.0}, steps=100,
+                        seed=2, displacement_rms=0.05)
+    ds = timestep.accuracy_vs_cost(_sweep((0.2, 0.1, 0.05)), {"s": scene})
     assert ds.stable.all()
     assert (ds.seconds_per_time_unit > 0).all()
+    assert ds.attrs["required_energy_error"] == 1e-4
     orders = {i: timestep.order(ds.dt, ds.position_error.sel(integrator=i, scene="s"))
               for i in ("rk4", "verlet", "rk2")}
     assert orders["rk4"] == pytest.approx(4, abs=0.4)
@@ -89,7 +99,7 @@ def test_accuracy_against_cost_on_a_short_smooth_run():
     assert orders["rk2"] == pytest.approx(2, abs=0.3)
     assert float(ds.reference_error.squeeze()) < 1e-2 * float(ds.position_error.min())
     with pytest.raises(ValueError, match="must divide"):
-        timestep.accuracy_vs_cost({"s": scene}, ["rk4"], [0.3], 20.0, 0.4, 20.0, 0.00625)
+        timestep.accuracy_vs_cost(_sweep((0.3,)), {"s": scene})
 
 
 def test_pareto_front_and_cost_at_accuracy():

@@ -1,30 +1,37 @@
-"""Validation plumbing: orders, intervals, and failing claims reported as failing."""
+"""Validation plumbing: orders, intervals, failing claims reported as failing, the tables,
+the captions and the landing page's outcome."""
 
 import json
 
 import numpy as np
+import pytest
 
-from spamcore import lattice_sums, paper_claims, validation
+from spamcore.claims import Claim, intervals, lattice_sums, order_mask
+from spamcore.report import tables
+from spamcore.theory import lattice_sums as sums
+
+FIGURES = {name: getattr(lattice_sums, name)
+           for name in ("fig1_density", "fig2_einstein", "fig3_bulk_modulus")}
 
 
 def test_order_mask_and_intervals():
     x = np.arange(6.0)
     values = {"a": np.array([3, 3, 3, 0, 3, 3]), "b": np.array([1, 1, 1, 1, 1, 4])}
-    mask = validation.order_mask(values, ("a", "b"))
+    mask = order_mask(values, ("a", "b"))
     assert mask.tolist() == [True, True, True, False, True, False]
-    assert validation.intervals(x, mask) == [[0.0, 2.0], [4.0, 4.0]]
-    assert validation.intervals(x, ~mask) == [[3.0, 3.0], [5.0, 5.0]]
+    assert intervals(x, mask) == [[0.0, 2.0], [4.0, 4.0]]
+    assert intervals(x, ~mask) == [[3.0, 3.0], [5.0, 5.0]]
 
 
-def _dataset():
-    return lattice_sums.sweep(["lucy", "smooth"], ["square", "triangular", "hexagonal"],
-                              np.linspace(2, 5, 31))
+def _data():
+    return {"lattice_sums": sums.sweep(["lucy", "smooth"], ["square", "triangular", "hexagonal"],
+                                       np.linspace(2, 5, 31))}
 
 
 def test_every_claim_has_the_report_fields():
-    ds = _dataset()
-    for figure, check in paper_claims.FIGURES.items():
-        report = validation.report(figure, check(ds), {"spamcore_version": "x"})
+    data = _data()
+    for figure, check in FIGURES.items():
+        report = tables.report(figure, check(data), {"spamcore_version": "x"})
         json.dumps(report)  # serialisable
         assert report["claims"]
         for c in report["claims"]:
@@ -32,57 +39,84 @@ def test_every_claim_has_the_report_fields():
             assert c["status"] in ("pass", "fail")
 
 
+def test_a_claim_is_built_with_keywords_only():
+    with pytest.raises(TypeError):
+        Claim("x", "claim", "expected", 1.0, "tolerance", True)
+
+
 def test_a_wrong_order_is_reported_as_failing():
-    ds = _dataset()
+    ds = _data()["lattice_sums"]
     swapped = ds.copy(deep=True)
     swapped["density"] = ds.density.copy(data=ds.density.values[:, ::-1, :])
-    by_id = {c.id: c for c in paper_claims.fig1_density(swapped)}
+    by_id = {c.id: c for c in lattice_sums.fig1_density({"lattice_sums": swapped})}
     assert by_id["order_at_h2"].passed is False
     assert by_id["order_at_h2"].status == "fail"
 
 
 def test_broken_symmetry_fails():
-    ds = _dataset()
+    ds = _data()["lattice_sums"]
     ds["C44"] = ds.C44 + 1e-6
-    by_id = {c.id: c for c in paper_claims.fig3_bulk_modulus(ds)}
+    by_id = {c.id: c for c in lattice_sums.fig3_bulk_modulus({"lattice_sums": ds})}
     assert by_id["C44_vanishes"].passed is False
 
 
 def test_missing_h_is_not_evaluated_rather_than_passed():
-    ds = lattice_sums.sweep(["lucy"], ["square", "triangular", "hexagonal"], [3.5, 4.0])
-    by_id = {c.id: c for c in paper_claims.fig1_density(ds)}
+    ds = sums.sweep(["lucy"], ["square", "triangular", "hexagonal"], [3.5, 4.0])
+    by_id = {c.id: c for c in lattice_sums.fig1_density({"lattice_sums": ds})}
     assert by_id["order_at_h2"].passed is None
     assert by_id["order_at_h2"].status == "not evaluated"
 
 
 def test_markdown_table_counts():
-    ds = _dataset()
-    reports = [validation.report(f, check(ds), {}) for f, check in paper_claims.FIGURES.items()]
-    text, counts = validation.markdown_table(reports)
+    data = _data()
+    reports = [tables.report(f, check(data), {}) for f, check in FIGURES.items()]
+    text, counts = tables.markdown_table(reports)
     assert sum(counts.values()) == sum(len(r["claims"]) for r in reports)
     assert text.count("\n| fig") == sum(counts.values())
 
 
 def test_the_explanation_of_a_disagreement_is_in_the_table():
-    claim = validation.Claim("x", "methods agree", "same", {"LD": "unstable"}, "tol", False,
-                             {"why": "soft shear"})
-    text, counts = validation.markdown_table([validation.report("fig7", [claim], {})])
+    claim = Claim(id="x", claim="methods agree", expected="same", measured={"LD": "unstable"},
+                  tolerance="tol", passed=False, details={"why": "soft shear"})
+    text, counts = tables.markdown_table([tables.report("fig7", [claim], {})])
     assert "why: soft shear" in text and counts["fail"] == 1
 
 
-def test_caption_entries_read_the_report_when_rendered(tmp_path):
+def test_captions_read_the_report_when_rendered(tmp_path):
     from docutils.core import publish_parts
 
     path = tmp_path / "fig.json"
-    entries = validation.CaptionEntries(path)
-    assert entries.rst() == "No validation entry checks this figure."
-    claims = [validation.Claim("a", "ρ_i *ordered* | sq_", "x > y", {"h=2": 1.5, "why": "`x`"},
-                               "exact", True),
-              validation.Claim("b", "second", "3", 2.0, "10 %", False)]
-    validation.write_report(path, "fig", claims, {})
-    text = entries.rst()
+    caption = tables.Caption("**Fig.** text", path)
+    assert caption.rst() == "**Fig.** text\n\nNo validation entry checks this figure."
+    claims = [Claim(id="a", claim="ρ_i *ordered* | sq_", expected="x > y",
+                    measured={"h=2": 1.5, "why": "`x`"}, tolerance="exact", passed=True),
+              Claim(id="b", claim="second", expected="3", measured=2.0, tolerance="10 %",
+                    passed=False)]
+    tables.write_report(path, "fig", claims, {})
+    text = caption.rst()
     assert "1 of 2 claims pass" in text
     assert "**pass**" in text and "**fail**" in text and "h=2: 1.5" in text
     html = publish_parts(text, writer="html", settings_overrides={"halt_level": 2})["body"]
     assert "<strong>pass</strong> — ρ_i *ordered* | sq_: measured h=2: 1.5" in html
-    assert repr(entries) == f"CaptionEntries({str(path)!r})"
+    assert repr(caption) == f"Caption({str(path)!r})"  # the same for every run: no trigger
+
+
+def test_the_outcome_counts_claims_per_figure_and_links_each(tmp_path):
+    from docutils.core import publish_parts
+
+    claims = [Claim(id="a", claim="c", expected="e", measured=1.0, tolerance="t", passed=True),
+              Claim(id="b", claim="c", expected="e", measured=1.0, tolerance="t", passed=None)]
+    tables.write_report(tmp_path / "fig1.json", "fig1", claims, {})
+    tables.write_report(tmp_path / "check.json", "check", claims[:1], {})
+    outcome = tables.Outcome([("fig1", tmp_path / "fig1.json", "fig1.png"),
+                              ("check", tmp_path / "check.json", "check.html"),
+                              ("later", tmp_path / "missing.json", "later.png")])
+    text = outcome.rst()
+    lines = [ln.split() for ln in text.splitlines()]
+    assert ["`fig1.png`_", "1", "0", "1"] in lines
+    assert ["`check.html`_", "1", "0", "0"] in lines
+    assert ["**all**", "**2**", "**0**", "**1**"] in lines
+    links = "\n.. _fig1.png: #fig1\n.. _check.html: #check\n"
+    html = publish_parts(text + links, writer="html",
+                         settings_overrides={"halt_level": 2})["body"]
+    assert 'href="#fig1"' in html and "<table" in html

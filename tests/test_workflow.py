@@ -11,13 +11,15 @@ import time
 
 import pytest
 import xarray as xr
-from conftest import TINY_CONFIG, assert_same_datasets, snakemake, write_config
+from conftest import ROOT, TINY_CONFIG, assert_same_datasets, snakemake, write_config
 
-from spamcore import md_claims, paper_claims
+from spamcore import config
+from spamcore.report.figures import LATTICE_SUMS, MD_RUNS, figures
 
 pytestmark = pytest.mark.workflow
-FIGURES = list(paper_claims.FIGURES)
-MD_FIGURES = list(md_claims.FIGURES)
+REGISTRY = figures(config.study(TINY_CONFIG, config.read_yaml(ROOT / "config/schema.yaml")))
+FIGURES = [n for n, f in REGISTRY.items() if f.subcategory == LATTICE_SUMS]
+MD_FIGURES = [n for n, f in REGISTRY.items() if f.subcategory == MD_RUNS and f.claims]
 
 
 def test_dataset(tiny_run):
@@ -32,7 +34,7 @@ def test_dataset(tiny_run):
         assert ds.kappa_integrated.dims == ("kernel", "h")
         assert ds.attrs["spamcore_version"]
         assert "git_commit" in ds.attrs and "git_dirty" in ds.attrs
-        assert json.loads(ds.attrs["config"]) == TINY_CONFIG["lattice_sums"]
+        assert json.loads(ds.attrs["config"]) == {"sweep": TINY_CONFIG["lattice_sums"]}
 
 
 def test_figures_and_reports(tiny_run):
@@ -69,24 +71,22 @@ def test_second_run_does_nothing(tiny_run):
     assert "Nothing to be done" in result.stdout + result.stderr
 
 
-def test_editing_the_h_grid_reruns_only_what_depends_on_it(workdir):
-    snakemake(workdir)
+def test_editing_the_h_grid_reruns_only_what_depends_on_it(finished):
     config = copy.deepcopy(TINY_CONFIG)
     config["lattice_sums"]["h"]["count"] = 16
-    write_config(workdir, config)
-    jobs = _jobs(snakemake(workdir, "--dry-run").stdout)
-    assert jobs == ["lattice_sum_convergence", "lattice_sums", "plot_lattice_sums",
-                    "plot_speed_accuracy", "validate_lattice_sums", "validation_summary"]
+    write_config(finished, config)
+    jobs = _jobs(snakemake(finished, "--dry-run").stdout)
+    assert jobs == ["lattice_sum_convergence", "lattice_sums", "plot", "validate",
+                    "validation_summary"]
 
 
-def test_editing_one_scene_reruns_that_scene_only(workdir):
-    snakemake(workdir)
+def test_editing_one_scene_reruns_that_scene_only(finished):
     config = copy.deepcopy(TINY_CONFIG)
     config["scenes"]["fig5_long"]["steps"] = 1200
-    write_config(workdir, config)
-    out = snakemake(workdir, "--dry-run").stdout
-    assert _jobs(out) == ["energy_conservation", "md_replica", "md_scene", "melting_table",
-                          "plot_trajectories", "validate_md", "validation_summary"]
+    write_config(finished, config)
+    out = snakemake(finished, "--dry-run").stdout
+    assert _jobs(out) == ["md_replica", "md_scene", "melting_table", "plot", "validate",
+                          "validation_summary"]
     outputs = re.findall(r"^\s+output: (.*)$", out, re.M)
     md_outputs = [o for o in outputs if o.startswith("results/data/md/")]
     assert sorted(md_outputs) == ["results/data/md/fig5_long.nc",
@@ -94,62 +94,28 @@ def test_editing_one_scene_reruns_that_scene_only(workdir):
                                   "results/data/md/replicas/fig5_long/4x3_seed2.nc"]
 
 
-def test_restyling_a_figure_recomputes_no_data(workdir):
-    snakemake(workdir)
-    plotting = workdir / "spamcore" / "plotting.py"
-    plotting.write_text(plotting.read_text() + "\n# restyled\n")
-    jobs = _jobs(snakemake(workdir, "--dry-run").stdout)
-    assert "plot_lattice_sums" in jobs and "plot_trajectories" in jobs
-    assert all(job.startswith("plot_") for job in jobs), jobs
+def test_restyling_figures_recomputes_no_data(finished):
+    """The shared style redraws every figure; one plot module redraws only its figures."""
+    work = finished
+    for module, drawn in (("style.py", [n for n, f in REGISTRY.items() if f.plot]),
+                          ("plots/lattice_sums.py", FIGURES)):
+        path = work / "spamcore/report" / module
+        original = path.read_bytes()
+        path.write_bytes(original + b"\n# restyled\n")
+        out = snakemake(work, "--dry-run").stdout
+        path.write_bytes(original)
+        assert _jobs(out) == ["plot"], out
+        outputs = re.findall(r"^\s+output: results/figures/(\w+)\.png", out, re.M)
+        assert sorted(outputs) == sorted(drawn)
 
 
-BAD_CONFIGS = {
-    "unknown lattice": (("lattice_sums", "lattices"), ["square", "kagome"],
-                        "lattice_sums.lattices.1"),
+BAD_CONFIGS = {  # each class of check once through Snakemake; every case: test_config.py
     "unknown kernel": (("lattice_sums", "kernels"), ["gauss"], "lattice_sums.kernels.0"),
-    "h <= 0": (("lattice_sums", "h", "min"), 0.0, "lattice_sums.h.min"),
-    "h not a number": (("lattice_sums", "h", "max"), "five", "lattice_sums.h.max"),
-    "empty grid": (("lattice_sums", "h", "count"), 0, "lattice_sums.h.count"),
-    "no lattices": (("lattice_sums", "lattices"), [], "lattice_sums.lattices"),
-    "reversed grid": (("lattice_sums", "h", "min"), 6.0, "lattice_sums.h"),
-    "misspelled key": (("lattice_sums", "hh"), 3, "lattice_sums"),
     "box shorter than 2h": (("scenes", "fig4", "cells"), [3, 3], "scenes.fig4.cells"),
-    "dt <= 0": (("scenes", "fig4", "dt"), 0.0, "scenes.fig4.dt"),
-    "negative steps": (("scenes", "fig5", "steps"), -10, "scenes.fig5.steps"),
-    "stride larger than the run": (("scenes", "fig4", "stride"), 500, "scenes.fig4.stride"),
-    "unknown integrator": (("scenes", "fig4", "integrator"), "euler",
-                           "scenes.fig4.integrator"),
-    "unknown potential term": (("scenes", "fig4", "coefficients", "curvature"), 1.0,
-                               "scenes.fig4.coefficients"),
-    "seed not an integer": (("scenes", "fig4", "seed"), 1.5, "scenes.fig4.seed"),
     "scene name with a path separator": (("scenes", "../evil"), TINY_CONFIG["scenes"]["fig4"],
                                          "scenes"),
-    "replica of an unknown scene": (("melting", "replicas", "scenes"), ["fig9"],
-                                    "melting.replicas.scenes"),
-    "replica box shorter than 2h": (("melting", "replicas", "cells"), [[2, 2]],
-                                    "melting.replicas.cells"),
     "dt not dividing the frame time": (("accuracy_vs_cost", "dts"), [0.3, 0.1],
                                        "accuracy_vs_cost.dts"),
-    "accuracy sweep of an unknown scene": (("accuracy_vs_cost", "scenes"), ["fig6"],
-                                           "accuracy_vs_cost.scenes"),
-    "stability search of an unstable integrator": (("timestep_stability", "integrators"),
-                                                   ["rk2"], "timestep_stability.integrators.0"),
-    "stability search from a stressed start": (("timestep_stability", "scene", "rho0"), 1.1,
-                                               "timestep_stability.scene.rho0"),
-    "cost box shorter than 2h": (("lattice_sum_convergence", "cost_h"), [2.0, 9.0],
-                                 "lattice_sum_convergence.cost_cells"),
-    "drop margin below 2h": (("free_surfaces", "drops", "margin"), 5.0,
-                             "free_surfaces.drops.margin"),
-    "negative friction": (("free_surfaces", "drops", "friction"), -0.1,
-                          "free_surfaces.drops.friction"),
-    "drop stride not dividing the run": (("free_surfaces", "drops", "stride"), 300,
-                                         "free_surfaces.drops.stride"),
-    "one Laplace disc": (("free_surfaces", "laplace", "radii"), [8.0],
-                         "free_surfaces.laplace.radii"),
-    "drops without the a_grad = 0 reference": (("free_surfaces", "drops", "a_grad"), [1.0],
-                                               "free_surfaces.drops.a_grad"),
-    "slabs without a gradient term": (("free_surfaces", "surface_tension", "a_grad"), [0.0],
-                                      "free_surfaces.surface_tension.a_grad"),
 }
 
 
@@ -181,7 +147,7 @@ def test_md_datasets(tiny_run):
             assert ds.attrs["box_x"] > 6 and ds.attrs["box_y"] > 6
             assert ds.attrs["steps"] == steps and ds.attrs["integrator"] == "rk4"
             assert ds.attrs["spamcore_version"] and "git_commit" in ds.attrs
-            assert json.loads(ds.attrs["config"])["seed"] == 1
+            assert json.loads(ds.attrs["config"])["scene"]["seed"] == 1
             assert abs(float(ds.energy_error[0])) == 0.0
     for ext in ("png", "pdf"):
         assert (tiny_run / f"results/figures/fig4_trajectories.{ext}").stat().st_size > 10_000
@@ -409,6 +375,15 @@ def test_browsable_report(tiny_run):
     html = (tiny_run / "results/report.html").read_text()
     for figure in FIGURES:
         assert f"{figure}.png" in html and f"{figure}.html" in html
+    # the landing page: claims passed / failed / not evaluated per figure, linked to it
+    summary = (tiny_run / "results/reports/validation.md").read_text()
+    counts = re.search(r"(\d+) pass, (\d+) fail, (\d+) not evaluated", summary).groups()
+    assert "<td><strong>all</strong></td>" + "".join(
+        f"\\n<td><strong>{n}</strong></td>" for n in counts) in html
+    for name, figure in REGISTRY.items():
+        if figure.claims:
+            target = f"figures/{name}.png" if figure.plot else f"reports/{name}.html"
+            assert f"showResultInfo('results/{target}')" in html, name
     # captions list the validation entries with their numbers, read from the report JSON
     fig1 = json.loads((tiny_run / "results/reports/fig1_density.json").read_text())
     passed = sum(c["status"] == "pass" for c in fig1["claims"])

@@ -6,6 +6,7 @@ executor: slurm
 jobs: 100
 latency-wait: 60
 printshellcmds: true
+rerun-triggers: [mtime, params, input, software-env]  # as profiles/default explains
 # Without an accounting database (slurmdbd) job states come from squeue, which needs the
 # cluster's MinJobAge >= 120 s; with one, `sacct` is the more robust choice.
 slurm-status-command: squeue
@@ -34,3 +35,7 @@ set-resources:
     mem_mb: 4000
   stability_theory:
     mem_mb: 4000
+  surface_tension:
+    runtime: 60
+  drops:
+    runtime: 60

@@ -1,19 +1,9 @@
 # fig7: which lattice is stable under which potential, by three methods side by side.
 
-SMAP = config["stability_map"]
-MAP_CORE = [
-    "kernels",
-    "lattices",
-    "neighbours",
-    "lattice_dynamics",
-    "elastic",
-    "stability",
-]
-
 
 rule stability_theory:
     input:
-        core(*MAP_CORE),
+        code("stability_theory.py"),
     output:
         "results/data/stability_theory.nc",
     log:
@@ -23,33 +13,33 @@ rule stability_theory:
     conda:
         "../envs/spamcore.yaml"
     params:
-        smap=SMAP,
-        kernel=config["lattice_dynamics"]["kernel"],
+        args={"smap": STUDY.stability_map, "kernel": STUDY.lattice_dynamics.kernel},
     script:
         "../scripts/stability_theory.py"
 
 
 rule stability_md:
     input:
-        core(*MD_CORE, "stability"),
+        code("stability_md.py"),
     output:
-        "results/data/stability_md/{lattice}/{potential}_ac{ac}_{cell}.nc",
+        "results/data/stability_md/{point}.nc",
     log:
-        "logs/stability_md/{lattice}/{potential}_ac{ac}_{cell}.log",
+        "logs/stability_md/{point}.log",
     benchmark:
-        benchmark_path("stability_md/{lattice}/{potential}_ac{ac}_{cell}")
+        benchmark_path("stability_md/{point}")
     wildcard_constraints:
-        lattice="square|triangular|hexagonal",
-        potential="rho|rho_grad|rho_curv|rho_grad_curv",
-        ac=r"[0-9.e+-]+",
-        cell=alternatives(SMAP["cells"]),
+        point=alternatives(MAP_POINTS),
     conda:
         "../envs/spamcore.yaml"
     params:
-        template=SMAP.get("md", {}).get("scene"),
-        seeds=SMAP.get("md", {}).get("seeds"),
-        cells=lambda w: SMAP["cells"][w.cell][w.lattice],
-        threshold=config["melting"]["threshold"],
+        args=lambda w: {
+            "point": MAP_POINTS[w.point],
+            "md": STUDY.stability_map.md,
+            "cells": STUDY.stability_map.cells[MAP_POINTS[w.point].cell][
+                MAP_POINTS[w.point].lattice
+            ],
+            "threshold": STUDY.melting.threshold,
+        },
     script:
         "../scripts/stability_md.py"
 
@@ -57,8 +47,8 @@ rule stability_md:
 rule stability_map:
     input:
         theory="results/data/stability_theory.nc",
-        md=map_md_points(),
-        code=core("stability"),
+        md=dataset_paths(f"stability_md/{p}" for p in MAP_POINTS),
+        code=code("stability_map.py"),
     output:
         "results/data/stability_map.nc",
     log:
@@ -68,57 +58,10 @@ rule stability_map:
     conda:
         "../envs/spamcore.yaml"
     params:
-        h_md=SMAP.get("md", {}).get("h", float("nan")),
+        args={
+            "h_md": (
+                STUDY.stability_map.md.h if STUDY.stability_map.md else float("nan")
+            )
+        },
     script:
         "../scripts/stability_map.py"
-
-
-rule plot_stability_map:
-    input:
-        "results/data/stability_map.nc",
-        core("plotting"),
-    output:
-        png=report(
-            "results/figures/fig7_stability_map.png",
-            caption="../report/stability_map.rst",
-            category="Extensions",
-            subcategory="Lattice dynamics (Section IV)",
-            labels={"figure": "fig7_stability_map"},
-        ),
-        pdf="results/figures/fig7_stability_map.pdf",
-    log:
-        log_path("plot_fig7_stability_map"),
-    benchmark:
-        benchmark_path("plot_fig7_stability_map")
-    conda:
-        "../envs/spamcore.yaml"
-    params:
-        validation=caption_entries("fig7_stability_map"),
-        figure="fig7_stability_map",
-    script:
-        "../scripts/plot_figure.py"
-
-
-rule validate_stability_map:
-    input:
-        "results/data/stability_map.nc",
-        code=core("stability", "validation"),
-    output:
-        json="results/reports/fig7_stability_map.json",
-        html=report(
-            "results/reports/fig7_stability_map.html",
-            caption="../report/validation_table.rst",
-            category="Extensions",
-            subcategory="Lattice dynamics (Section IV)",
-            labels={"figure": "fig7_stability_map", "type": "validation table"},
-        ),
-    log:
-        log_path("validate_fig7_stability_map"),
-    benchmark:
-        benchmark_path("validate_fig7_stability_map")
-    conda:
-        "../envs/spamcore.yaml"
-    params:
-        figure="fig7_stability_map",
-    script:
-        "../scripts/validate_dataset.py"

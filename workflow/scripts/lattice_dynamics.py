@@ -1,24 +1,13 @@
-"""Zero modes, smallest eigenvalues and phonon dispersion of the perfect lattices."""
+"""fig6: zero modes, smallest eigenvalues and phonon dispersion of the perfect lattices."""
 
-from script_support import h_grid, setup_logging
+from spamcore import jobs
+from spamcore.theory import lattice_dynamics
 
-from spamcore import io, lattice_dynamics, provenance
-
-
-def coefficients(ld):
-    c = ld["coefficients"]
-    return c["rho"], c["grad"], c["curv"]
-
-
-def main(output, ld, rule="lattice_dynamics", log=None):
-    logger = setup_logging(log)
-    ds = lattice_dynamics.sweep(ld["lattices"], lattice_dynamics.POTENTIALS, h_grid(ld),
-                                ld["cells"], ld["kernel"], ld["dispersion_h"],
-                                ld["points_per_segment"], coefficients(ld))
-    ds.attrs.update(provenance.provenance(ld, rule))
-    io.write_dataset(ds, output)
-    logger.info("lattice dynamics -> %s", output)
-
-
-if __name__ == "__main__" and "snakemake" in globals():
-    main(snakemake.output[0], snakemake.params.ld, snakemake.rule, snakemake.log[0])  # noqa: F821
+log = jobs.setup_logging(snakemake.log[0])
+ld = snakemake.params.args["settings"]
+ds = lattice_dynamics.sweep(ld.lattices, ld.h.values, ld.cells, kernel=ld.kernel,
+                            dispersion_h=ld.dispersion_h,
+                            points_per_segment=ld.points_per_segment,
+                            coefficients=ld.coefficients)
+jobs.save_dataset(ds, snakemake.output[0], snakemake.params.args, snakemake.rule)
+log.info("lattice dynamics -> %s", snakemake.output[0])

@@ -1,21 +1,11 @@
-"""Lattice-sum errors against the neighbours in range, and the force cost (fig12)."""
+"""fig12: lattice-sum errors against the neighbours in range, and the force cost."""
 
-from script_support import load, setup_logging
+from spamcore import io, jobs
+from spamcore.studies import convergence
 
-from spamcore import convergence, io, provenance
-
-
-def main(sums_path, output, study, rule="lattice_sum_convergence", log=None):
-    logger = setup_logging(log)
-    c = study["coefficients"]
-    ds = convergence.study(load(sums_path), study["cost_h"], study["cost_lattice"],
-                           study["cost_cells"], (c["rho"], c["grad"], c.get("curv", 0.0)))
-    ds.attrs.update(provenance.provenance(study, rule))
-    io.write_dataset(ds, output)
-    logger.info("force cost %s us/particle at h = %s -> %s",
-                ds.force_cost.round(3).values.tolist(), study["cost_h"], output)
-
-
-if __name__ == "__main__" and "snakemake" in globals():
-    main(snakemake.input[0], snakemake.output[0], snakemake.params.study,  # noqa: F821
-         snakemake.rule, snakemake.log[0])  # noqa: F821
+log = jobs.setup_logging(snakemake.log[0])
+settings = snakemake.params.args["settings"]
+ds = convergence.study(io.load_dataset(snakemake.input.sums), settings)
+jobs.save_dataset(ds, snakemake.output[0], snakemake.params.args, snakemake.rule)
+log.info("force cost %s us/particle at h = %s -> %s", ds.force_cost.round(3).values.tolist(),
+         list(settings.cost_h), snakemake.output[0])

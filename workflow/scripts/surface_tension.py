@@ -1,22 +1,11 @@
-"""Surface energy per length γ of relaxed slabs over lattice × kernel × h × a_grad (fig13)."""
+"""fig13: the surface energy per length of relaxed slabs over lattice x kernel x h x a_grad."""
 
-from script_support import setup_logging
+from spamcore import jobs
+from spamcore.studies import surfaces
 
-from spamcore import io, provenance, surfaces
-
-
-def main(output, study, rule="surface_tension", log=None):
-    logger = setup_logging(log)
-    ds = surfaces.surface_tension_sweep(study["lattices"], study["kernels"], study["h"],
-                                        study["a_grad"], study["thickness"], study["ftol"],
-                                        study["starts"], study["displacement_rms"])
-    ds.attrs.update(provenance.provenance(study, rule))
-    io.write_dataset(ds, output)
-    logger.info("%d slabs (each from %d starts) relaxed, largest residual force %.2e -> %s",
-                2 * ds.surface_energy.size, 1 + ds.attrs["starts"],
-                float(ds.residual_force.max()), output)
-
-
-if __name__ == "__main__" and "snakemake" in globals():
-    main(snakemake.output[0], snakemake.params.study, snakemake.rule,  # noqa: F821
-         snakemake.log[0])  # noqa: F821
+log = jobs.setup_logging(snakemake.log[0])
+ds = surfaces.surface_tension_sweep(snakemake.params.args["slabs"])
+jobs.save_dataset(ds, snakemake.output[0], snakemake.params.args, snakemake.rule)
+log.info("%d slabs (each from %d starts) relaxed, largest residual force %.2e -> %s",
+         2 * ds.surface_energy.size, 1 + ds.attrs["starts"], float(ds.residual_force.max()),
+         snakemake.output[0])

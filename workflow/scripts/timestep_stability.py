@@ -1,20 +1,9 @@
-"""Largest stable dt of each integrator by bisection, against the Hessian estimate (fig11)."""
+"""fig11: the largest stable dt of each integrator by bisection, against the Hessian estimate."""
 
-from script_support import setup_logging
+from spamcore import jobs
+from spamcore.studies import timestep
 
-from spamcore import io, provenance, timestep
-
-
-def main(output, study, rule="timestep_stability", log=None):
-    logger = setup_logging(log)
-    ds = timestep.stability_sweep(study["scene"], study["integrators"], study["potentials"],
-                                  study["kernels"], study["coefficients"], study["steps"],
-                                  study["blowup"], study["rtol"], study["linear_rms"])
-    ds.attrs.update(provenance.provenance(study, rule))
-    io.write_dataset(ds, output)
-    logger.info("%d bisection runs -> %s", int(ds.runs.sum()), output)
-
-
-if __name__ == "__main__" and "snakemake" in globals():
-    main(snakemake.output[0], snakemake.params.study, snakemake.rule,  # noqa: F821
-         snakemake.log[0])  # noqa: F821
+log = jobs.setup_logging(snakemake.log[0])
+ds = timestep.stability_sweep(snakemake.params.args["search"])
+jobs.save_dataset(ds, snakemake.output[0], snakemake.params.args, snakemake.rule)
+log.info("%d bisection runs -> %s", int(ds.runs.sum()), snakemake.output[0])

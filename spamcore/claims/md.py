@@ -1,0 +1,171 @@
+"""The paper's claims about Figs 4–5, the half-million-step run and the curvature runs
+(fig8), and our energy-conservation check of every scene, checked against MD data.
+
+Inputs: `data`, the figure's Datasets by name — `md/<scene>` (`studies.scenes.run`) and
+`melting_times` (`studies.melting.melting_table`: melting times over scene × box × seed ×
+threshold); `threshold`, the melting criterion (rms bond change / bond length).  Tolerances
+are fixed here.
+"""
+
+import numpy as np
+
+from spamcore.claims import Claim, not_evaluated
+from spamcore.core import analysis
+from spamcore.core.analysis import NO_VERDICT_ENERGY_ERROR
+from spamcore.core.lattices import LATTICES
+from spamcore.studies.melting import spread
+from spamcore.theory import lattice_sums
+
+ENERGY_TOLERANCE = 1e-4  # largest relative total-energy error a run may have
+
+
+def scene_data(data):
+    """{scene name: Dataset} of the `md/<scene>` entries of data."""
+    return {name.removeprefix("md/"): ds for name, ds in data.items() if name.startswith("md/")}
+
+
+def _melting(melting, scene, threshold):
+    """Melting times (cells, seed) of a scene at the criterion, or None if not in the table."""
+    if melting is None or scene not in melting.scene.values:
+        return None
+    return melting.melting_time.sel(scene=scene).sel(threshold=threshold, method="nearest")
+
+
+def _by_box(times):
+    return {f"{c} cells": spread(times.sel(cells=c).values) for c in times.cells.values}
+
+
+def _melts_within(melting, scene, threshold, *, id, claim, should_melt):
+    """Every replica of `scene` melts (should_melt) or survives (not) within its duration."""
+    times = _melting(melting, scene, threshold)
+    expected = "every replica melts" if should_melt else "no replica melts"
+    tolerance = f"melting criterion rms_bond_change ≥ {threshold:g} b, all seeds and boxes"
+    if times is None:
+        return not_evaluated(id=id, claim=claim, expected=expected, tolerance=tolerance,
+                             why=f"no replicas of {scene}")
+    duration = melting.run_duration.sel(scene=scene).values
+    melted = np.isfinite(times.values) & (times.values <= duration)
+    ok = bool(melted.all()) if should_melt else not bool(melted.any())
+    measured = {"melted": f"{int(melted.sum())} of {melted.size} replicas", **_by_box(times)}
+    return Claim(id=id, claim=claim, expected=expected, measured=measured, tolerance=tolerance,
+                 passed=ok)
+
+
+def energy_claim(name, ds):
+    """The run's largest relative energy error is at most ENERGY_TOLERANCE."""
+    err = float(np.abs(ds.energy_error).max())
+    growth = analysis.energy_error_growth(ds.time.values, ds.energy_error.values)
+    return Claim(id=f"energy_{name}",
+                 claim=f"Energy is conserved in scene {name} ({ds.attrs['integrator']}, "
+                       f"dt = {ds.attrs['dt']:g}, {ds.attrs['steps_done']} steps)",
+                 expected=f"|ΔE/E0| ≤ {ENERGY_TOLERANCE:g}",
+                 measured={"largest": err, "growth exponent p of |ΔE| ∝ t^p": growth},
+                 tolerance=f"≤ {ENERGY_TOLERANCE:g}", passed=err <= ENERGY_TOLERANCE)
+
+
+def energy_conservation(data):
+    """Our check, not the paper's claim: the energy error of every scene."""
+    return [energy_claim(name, ds) for name, ds in scene_data(data).items()]
+
+
+def einstein_periods_claim(ds):
+    """40,000 RK4 steps of dt = 0.05 are about 80 Einstein periods (κ ≈ 0.05)."""
+    a = ds.attrs
+    kappa = lattice_sums.lattice_sums(a["lattice"], a["kernel"], a["h"], a["mass"])[
+        "kappa_einstein"]
+    duration = a["steps"] * a["dt"]
+    periods = duration / analysis.einstein_period(kappa, a["mass"])
+    nominal = duration / analysis.einstein_period(0.05, a["mass"])
+    return Claim(id="einstein_periods",
+                 claim=f"κ_Einstein ≃ 0.05 makes {a['steps']} steps of dt = {a['dt']:g} about "
+                       "80 Einstein vibrational periods 2π(m/κ)^½",
+                 expected="80",
+                 measured={"periods (lattice-sum κ)": periods, "kappa": kappa,
+                           "periods (κ = 0.05)": nominal},
+                 tolerance="±10 %", passed=abs(periods / 80 - 1) <= 0.10)
+
+
+def fig4_trajectories(data, threshold):
+    """Fig. 4: without Φ_∇ρ the honeycomb melts within 40,000 steps."""
+    claims = [_melts_within(data.get("melting_times"), "fig4", threshold, id="melts_within_run",
+                            claim="Without the density-gradient potential the hexagonal "
+                                  "lattice melts within the 40,000 RK4 steps",
+                            should_melt=True)]
+    if "md/fig4" in data:
+        claims.append(einstein_periods_claim(data["md/fig4"]))
+    return claims
+
+
+def _later_than_fig4(melting, threshold):
+    claim = ("The gradient potential delays melting: every fig5 replica outlasts the same "
+             "seed and box of fig4")
+    with_grad, without = (_melting(melting, s, threshold) for s in ("fig5", "fig4"))
+    if with_grad is None or without is None:
+        return not_evaluated(id="later_than_fig4", claim=claim,
+                             expected="t_melt(fig5) > t_melt(fig4)",
+                             tolerance="every seed and box",
+                             why="needs replicas of fig4 and fig5")
+    never = [np.where(np.isnan(t.values), np.inf, t.values) for t in (with_grad, without)]
+    later = never[0] > never[1]
+    return Claim(id="later_than_fig4", claim=claim, expected="t_melt(fig5) > t_melt(fig4)",
+                 measured=f"{int(later.sum())} of {later.size} replicas",
+                 tolerance="every seed and box", passed=bool(later.all()))
+
+
+def fig5_trajectories(data, threshold):
+    """Fig. 5: Φ_∇ρ gives enhanced stability over the same 40,000 steps."""
+    melting = data.get("melting_times")
+    return [_melts_within(melting, "fig5", threshold, id="stable_within_run",
+                          claim="With the density-gradient potential the hexagonal lattice "
+                                "does not melt within the 40,000 RK4 steps (enhanced "
+                                "stability)", should_melt=False),
+            _later_than_fig4(melting, threshold)]
+
+
+def fig5_long_trajectories(data, threshold):
+    """The text: extending Fig. 5 to half a million RK4 steps shows the instability."""
+    return [_melts_within(data.get("melting_times"), "fig5_long", threshold,
+                          id="melts_within_run",
+                          claim="Extended to half a million RK4 steps, the gradient-stabilised "
+                                "lattice melts (the instability is seen)", should_melt=True)]
+
+
+def error_until(ds, t):
+    """Largest |ΔE/E0| up to time t (the whole run when t is NaN): the error that bears on a
+    verdict reached at t."""
+    err = np.abs(ds.energy_error)
+    return float(err.max() if np.isnan(t) else err.sel(time=slice(None, t)).max())
+
+
+def _curvature_run(lattice, with_c, without, threshold):
+    claim = (f"The curvature potential stabilises the {lattice} lattice: with Φ_ρ + Φ_∇∇ρ it "
+             "does not melt in a run as long as fig5_long; without Φ_∇∇ρ it does")
+    expected = "curvature run never melts; the run without it melts"
+    tolerance = (f"melting criterion rms_bond_change ≥ {threshold:g} b; |ΔE/E0| ≤ "
+                 f"{NO_VERDICT_ENERGY_ERROR:g} up to the verdict (the melting time, or the end "
+                 "of the run)")
+    id = f"curvature_md_{lattice}"
+    if with_c is None or without is None:
+        return not_evaluated(id=id, claim=claim, expected=expected, tolerance=tolerance,
+                             why=f"needs scenes fig8_{lattice} and fig8_{lattice}_nocurv")
+    runs = (("with curvature", with_c), ("without", without))
+    times = {name: float(ds.melting_time.sel(threshold=threshold, method="nearest"))
+             for name, ds in runs}
+    errors = {name: error_until(ds, times[name]) for name, ds in runs}
+    measured = {**{f"t_melt {k}": ("never" if np.isnan(v) else v) for k, v in times.items()},
+                **{f"|ΔE/E0| to verdict, {k}": v for k, v in errors.items()},
+                "steps": int(with_c.attrs["steps_done"])}
+    if max(errors.values()) > NO_VERDICT_ENERGY_ERROR:
+        return Claim(id=id, claim=claim, expected=expected, measured=measured,
+                     tolerance=tolerance, passed=None,
+                     details={"why": f"energy error above {NO_VERDICT_ENERGY_ERROR:g}: "
+                                     "integrator failure"})
+    return Claim(id=id, claim=claim, expected=expected, measured=measured, tolerance=tolerance,
+                 passed=np.isnan(times["with curvature"]) and not np.isnan(times["without"]))
+
+
+def fig8_curvature_md(data, threshold):
+    """Fig. 8: with Φ_∇∇ρ each lattice survives the fig5_long run length; without, it melts.
+    Single runs (seed 1) of the scenes fig8_<lattice> and fig8_<lattice>_nocurv."""
+    return [_curvature_run(lat, data.get(f"md/fig8_{lat}"), data.get(f"md/fig8_{lat}_nocurv"),
+                           threshold) for lat in LATTICES]

@@ -1,0 +1,501 @@
+"""The study's configuration as typed objects, and every check of it.
+
+`study(raw, schema)` takes the config as Snakemake loaded it (a dict from
+`config/config.yaml`) and the JSON Schema of `config/schema.yaml`; it checks the config
+against the schema (filling in its defaults), builds the frozen dataclasses below once, and
+checks the relations between keys that a schema cannot express (a box at least 2h long, a
+stride dividing the steps, …).  Every refusal is a `ConfigError` with one line naming the
+key and what is allowed:
+
+    config error at 'scenes.fig4.cells': 3 x 3 hexagonal cells make a 4.56 x 7.9 box, …
+
+The names the schema allows for weight functions, lattices, integrators and potentials are
+taken from the core's registries, so that a new registry entry is accepted at once.
+"""
+
+import copy
+import dataclasses
+import types
+import typing
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import jsonschema
+import numpy as np
+import yaml
+
+from spamcore.core import integrators, kernels, lattices
+from spamcore.core.dynamics import whole_steps
+from spamcore.core.potentials import POTENTIALS, Coefficients
+
+
+class ConfigError(ValueError):
+    """A config the study refuses; the message is one line naming the key."""
+
+
+def refusal(key, message):
+    """The ConfigError of `key`."""
+    return ConfigError(f"config error at '{key}': {message}")
+
+
+@dataclass(frozen=True, kw_only=True)
+class Grid:
+    """An evenly spaced grid of the range h: `count` values from `min` to `max`."""
+
+    min: float
+    max: float
+    count: int
+
+    @property
+    def values(self):
+        return np.linspace(self.min, self.max, self.count)
+
+
+@dataclass(frozen=True, kw_only=True)
+class Scene:
+    """One MD run of a perturbed lattice: `cells` rectangular cells, weight function `kernel`
+    of range h, Φ's `coefficients`, target density rho0 (None: the perfect lattice's site
+    density, a stress-free start), `steps` steps of dt with `integrator`, a frame every
+    `stride` steps, displacements of rms `displacement_rms` drawn with `seed`, and the pair
+    list's Verlet `skin`."""
+
+    lattice: str
+    cells: tuple[int, int]
+    kernel: str
+    h: float
+    mass: float
+    coefficients: Coefficients
+    rho0: float | None = None
+    integrator: str
+    dt: float
+    steps: int
+    stride: int
+    seed: int
+    displacement_rms: float
+    skin: float
+
+    @property
+    def duration(self):
+        """Simulated time steps × dt."""
+        return self.steps * self.dt
+
+    def with_(self, **changes):
+        """This scene with some keys replaced."""
+        return dataclasses.replace(self, **changes)
+
+
+@dataclass(frozen=True, kw_only=True)
+class LatticeSums:
+    """Figs 1–3: the lattice-sum sweep kernel × lattice × h."""
+
+    kernels: tuple[str, ...]
+    lattices: tuple[str, ...]
+    h: Grid
+    mass: float
+
+
+@dataclass(frozen=True, kw_only=True)
+class Replicas:
+    """The replica runs behind the melting-time table: scenes × cells × seeds."""
+
+    scenes: tuple[str, ...]
+    seeds: tuple[int, ...]
+    cells: tuple[tuple[int, int], ...]
+
+
+@dataclass(frozen=True, kw_only=True)
+class Melting:
+    """The melting criterion δb ≥ threshold b and the thresholds the tables report."""
+
+    threshold: float
+    report_thresholds: tuple[float, ...]
+    replicas: Replicas
+
+    @property
+    def thresholds(self):
+        """Every threshold at which melting times are reported, the criterion included."""
+        return tuple(sorted({*self.report_thresholds, self.threshold}))
+
+
+Cells = dict[str, dict[str, tuple[int, int]]]  # {label: {lattice: (nx, ny)}}
+
+
+@dataclass(frozen=True, kw_only=True)
+class LatticeDynamics:
+    """Section IV without simulation (fig6): zero modes, phonons and elastic constants."""
+
+    kernel: str
+    lattices: tuple[str, ...]
+    h: Grid
+    dispersion_h: float
+    points_per_segment: int
+    coefficients: Coefficients
+    cells: Cells
+
+
+@dataclass(frozen=True, kw_only=True)
+class MapMD:
+    """The stability map's MD confirmation: `seeds` runs of `scene` at range h per point."""
+
+    h: float
+    seeds: tuple[int, ...]
+    a_curv: tuple[float, ...]
+    scene: Scene
+
+
+@dataclass(frozen=True, kw_only=True)
+class StabilityMap:
+    """fig7: theory verdicts over lattice × potential × a_curv × h × cell, MD at one h."""
+
+    a_curv: tuple[float, ...]
+    h: Grid
+    cells: Cells
+    md: MapMD | None = None
+
+
+@dataclass(frozen=True, kw_only=True)
+class EnergyConservation:
+    """fig9: the energy error of `scene` with each kernel, over dts."""
+
+    kernels: tuple[str, ...]
+    dts: tuple[float, ...]
+    duration: float
+    jump_duration: float
+    scene: Scene
+
+
+@dataclass(frozen=True, kw_only=True)
+class TimestepStability:
+    """fig11: the largest stable dt of each integrator by bisection on runs of `steps`."""
+
+    integrators: tuple[str, ...]
+    potentials: tuple[str, ...]
+    kernels: tuple[str, ...]
+    coefficients: Coefficients
+    steps: int
+    blowup: float
+    rtol: float
+    linear_rms: float
+    scene: Scene
+
+
+@dataclass(frozen=True, kw_only=True)
+class AccuracyVsCost:
+    """fig10: each integrator's energy and position error over a dt sweep of named scenes."""
+
+    scenes: tuple[str, ...]
+    integrators: tuple[str, ...]
+    dts: tuple[float, ...]
+    duration: float
+    frame_time: float
+    horizon: float
+    reference_dt: float
+    required_energy_error: float
+
+
+@dataclass(frozen=True, kw_only=True)
+class Convergence:
+    """fig12: what h buys (lattice-sum errors) and costs (force evaluations)."""
+
+    cost_h: tuple[float, ...]
+    cost_lattice: str
+    cost_cells: tuple[int, int]
+    coefficients: Coefficients
+
+
+@dataclass(frozen=True, kw_only=True)
+class Slabs:
+    """fig13: slabs relaxed over lattice × kernel × h × a_grad."""
+
+    lattices: tuple[str, ...]
+    kernels: tuple[str, ...]
+    h: tuple[float, ...]
+    a_grad: tuple[float, ...]
+    thickness: float
+    ftol: float
+    starts: int
+    displacement_rms: float
+
+
+@dataclass(frozen=True, kw_only=True)
+class Drops:
+    """fig14: a square patch, relaxed, given random velocities and run with friction."""
+
+    lattice: str
+    cells: tuple[int, int]
+    kernel: str
+    h: float
+    a_grad: tuple[float, ...]
+    margin: float
+    kinetic_energy: float
+    friction: float
+    dt: float
+    steps: int
+    stride: int
+    seed: int
+
+
+@dataclass(frozen=True, kw_only=True)
+class Laplace:
+    """fig14: relaxed discs of several radii (Laplace's law)."""
+
+    lattice: str
+    kernel: str
+    h: float
+    a_grad: float
+    radii: tuple[float, ...]
+    margin: float
+
+
+@dataclass(frozen=True, kw_only=True)
+class FreeSurfaces:
+    """Figs 13–14: slabs, drops and Laplace discs."""
+
+    surface_tension: Slabs
+    drops: Drops
+    laplace: Laplace
+
+
+@dataclass(frozen=True, kw_only=True)
+class Study:
+    """The whole configuration; an optional section is None when the config leaves it out."""
+
+    lattice_sums: LatticeSums
+    scenes: dict[str, Scene] = field(default_factory=dict)
+    melting: Melting
+    lattice_dynamics: LatticeDynamics
+    stability_map: StabilityMap
+    energy_conservation: EnergyConservation | None = None
+    timestep_stability: TimestepStability | None = None
+    accuracy_vs_cost: AccuracyVsCost | None = None
+    lattice_sum_convergence: Convergence | None = None
+    free_surfaces: FreeSurfaces | None = None
+
+    def replica(self, scene, cells, seed):
+        """A replica run: the scene with other cells and another seed."""
+        return self.scenes[scene].with_(cells=tuple(cells), seed=int(seed))
+
+
+# --- reading and schema ------------------------------------------------------------------
+
+
+def read_yaml(path):
+    """The YAML document at path; a ConfigError for a missing file or invalid YAML (with
+    its line and column)."""
+    try:
+        return yaml.safe_load(Path(path).read_text())
+    except FileNotFoundError:
+        raise refusal(path, "no such file") from None
+    except yaml.YAMLError as err:
+        mark = getattr(err, "problem_mark", None)
+        where = f" line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        problem = getattr(err, "problem", None) or str(err).splitlines()[0]
+        raise ConfigError(f"config error at '{path}'{where}: not valid YAML ({problem})") from None
+
+
+def with_registries(schema):
+    """The schema with the names of the core's registries as the allowed values of
+    `$defs`: kernel, lattice, integrator, stable_integrator (those with a stable
+    interval) and potential."""
+    schema = copy.deepcopy(schema)
+    names = {"kernel": list(kernels.KERNELS), "lattice": list(lattices.LATTICES),
+             "integrator": list(integrators.INTEGRATORS),
+             "stable_integrator": [i.name for i in integrators.INTEGRATORS.values()
+                                   if i.stability_boundary is not None],
+             "potential": list(POTENTIALS)}
+    for name, allowed in names.items():
+        schema["$defs"][name] = {**schema["$defs"].get(name, {}), "type": "string",
+                                 "enum": allowed}
+    return schema
+
+
+def _schema_message(error):
+    """One line naming the config key of a jsonschema error and what is allowed."""
+    key = ".".join(str(p) for p in error.absolute_path) or "(top level)"
+    message = error.message
+    if error.validator == "additionalProperties":
+        allowed = list(error.schema.get("properties", {}))
+        allowed += [f"names matching {p}" for p in error.schema.get("patternProperties", {})]
+        message += f"; allowed: {', '.join(allowed)}"
+    return refusal(key, message)
+
+
+def _filling_defaults(validator_class):
+    """A validator that also sets the schema's defaults of missing keys, as it descends."""
+    properties = validator_class.VALIDATORS["properties"]
+
+    def set_defaults(validator, props, instance, schema):
+        if isinstance(instance, dict):
+            for name, sub in props.items():
+                if "default" in sub:
+                    instance.setdefault(name, copy.deepcopy(sub["default"]))
+        yield from properties(validator, props, instance, schema)
+
+    return jsonschema.validators.extend(validator_class, {"properties": set_defaults})
+
+
+def validated(raw, schema):
+    """A copy of the config checked against the schema, with its defaults filled in; the
+    first error (by key) is refused."""
+    schema = with_registries(schema)
+    errors = sorted(jsonschema.Draft202012Validator(schema).iter_errors(raw),
+                    key=lambda e: [str(p) for p in e.absolute_path])
+    if errors:
+        raise _schema_message(errors[0])
+    filled = copy.deepcopy(raw)
+    _filling_defaults(jsonschema.Draft202012Validator)(schema).validate(filled)
+    return filled
+
+
+# --- typed objects -------------------------------------------------------------------------
+
+
+def build(kind, value):
+    """The typed object of a validated config value: dataclasses from dicts (missing keys
+    take the dataclass's default), tuples from lists, numbers as the annotation says."""
+    if dataclasses.is_dataclass(kind):
+        hints = typing.get_type_hints(kind)
+        return kind(**{f.name: build(hints[f.name], value[f.name])
+                       for f in dataclasses.fields(kind) if f.name in value})
+    origin, args = typing.get_origin(kind), typing.get_args(kind)
+    if origin in (typing.Union, types.UnionType):
+        if value is None:
+            return None
+        return build(next(a for a in args if a is not type(None)), value)
+    if origin is tuple:
+        if len(args) == 2 and args[1] is Ellipsis:
+            return tuple(build(args[0], v) for v in value)
+        return tuple(build(a, v) for a, v in zip(args, value, strict=True))
+    if origin is dict:
+        return {k: build(args[1], v) for k, v in value.items()}
+    return kind(value)
+
+
+def study(raw, schema):
+    """The Study of a config (a dict as loaded from YAML): checked against the schema,
+    built, and checked key against key.  Raises ConfigError."""
+    typed = build(Study, validated(raw, schema))
+    check(typed)
+    return typed
+
+
+# --- relations between keys ----------------------------------------------------------------
+
+
+def check_box(key, lattice, cells, h):
+    """The periodic box of `cells` must be at least 2h long in both directions."""
+    lx, ly = lattices.lattice(lattice).cell
+    nx, ny = cells
+    if min(nx * lx, ny * ly) < 2 * h:
+        need = lattices.cells_for_range(lattice, h)
+        raise refusal(key, f"{nx} x {ny} {lattice} cells make a {nx * lx:.3g} x {ny * ly:.3g} "
+                           f"box, shorter than 2h = {2 * h:g}; use at least {need[0]} x "
+                           f"{need[1]} cells")
+
+
+def check_stride(key, steps, stride):
+    """A run's stride (steps between saved frames) must divide its steps."""
+    if steps % stride:
+        raise refusal(f"{key}.stride", f"must divide steps ({steps}), got {stride}")
+
+
+def check_scene(key, scene):
+    """Relations between a scene's keys: the stride divides the run, the box exceeds 2h."""
+    check_stride(key, scene.steps, scene.stride)
+    check_box(f"{key}.cells", scene.lattice, scene.cells, scene.h)
+
+
+def check_scene_names(key, names, scenes):
+    """Every name listed under key must be a scene of the config."""
+    for name in names:
+        if name not in scenes:
+            raise refusal(key, f"{name!r} is not a scene; scenes are {list(scenes)}")
+
+
+def check_divides(key, step, total, total_name):
+    """step must divide total (to round-off): `dynamics.whole_steps`, refused by key."""
+    try:
+        whole_steps(total, step, total_name)
+    except ValueError as err:
+        raise refusal(key, str(err)) from None
+
+
+def check_grid(key, grid):
+    """A grid's max must be above its min."""
+    if not grid.max > grid.min:
+        raise refusal(key, f"max must be greater than min, got min={grid.min}, max={grid.max}")
+
+
+def check_replicas(study):
+    """The replicas' scenes exist, and each of their boxes exceeds 2h."""
+    replicas = study.melting.replicas
+    check_scene_names("melting.replicas.scenes", replicas.scenes, study.scenes)
+    for name in replicas.scenes:
+        for cells in replicas.cells:
+            check_box("melting.replicas.cells", study.scenes[name].lattice, cells,
+                      study.scenes[name].h)
+
+
+def check_accuracy_vs_cost(sweep, scenes):
+    """The dt sweep's scenes exist and its time grid fits."""
+    check_scene_names("accuracy_vs_cost.scenes", sweep.scenes, scenes)
+    frame = sweep.frame_time
+    for dt in [*sweep.dts, sweep.reference_dt, 2 * sweep.reference_dt]:
+        check_divides("accuracy_vs_cost.dts", dt, frame, "frame_time")
+    check_divides("accuracy_vs_cost.frame_time", frame, sweep.duration, "duration")
+    check_divides("accuracy_vs_cost.horizon", frame, sweep.horizon, "horizon")
+    if sweep.horizon > sweep.duration:
+        raise refusal("accuracy_vs_cost.horizon", "must not exceed duration")
+
+
+def check_timestep_stability(search):
+    """The bisection's scene is a valid scene that starts from the stress-free lattice."""
+    check_scene("timestep_stability.scene", search.scene)
+    if search.scene.rho0 is not None:
+        raise refusal("timestep_stability.scene.rho0", "must be null (the Hessian estimate "
+                                                       "holds for the stress-free lattice)")
+
+
+def check_free_surfaces(surfaces):
+    """The drops' stride divides their run; every margin leaves a gap of at least 2h; the
+    a_grad lists hold what the claims compare (0 for the drops, and a value > 0)."""
+    check_stride("free_surfaces.drops", surfaces.drops.steps, surfaces.drops.stride)
+    for key, need_zero in (("surface_tension", False), ("drops", True)):
+        values = list(getattr(surfaces, key).a_grad)
+        if not any(a > 0 for a in values) or (need_zero and 0 not in values):
+            raise refusal(f"free_surfaces.{key}.a_grad",
+                          "must hold " + ("0 and " if need_zero else "")
+                          + f"a value > 0 (the claims compare them), got {values}")
+    for part in ("drops", "laplace"):
+        run = getattr(surfaces, part)
+        if run.margin < 2 * run.h:
+            raise refusal(f"free_surfaces.{part}.margin",
+                          f"must be at least 2h = {2 * run.h:g}, got {run.margin:g}")
+
+
+def check_map_boxes(smap):
+    """Every cell of the stability map is also an MD box: at least 2h long."""
+    if smap.md is None:
+        return
+    for label, per_lattice in smap.cells.items():
+        for lat, cells in per_lattice.items():
+            check_box(f"stability_map.cells.{label}.{lat}", lat, cells, smap.md.scene.h)
+
+
+def check(study):
+    """Every relation between keys of a built Study; the first broken one is refused."""
+    check_grid("lattice_sums.h", study.lattice_sums.h)
+    for name, scene in study.scenes.items():
+        check_scene(f"scenes.{name}", scene)
+    check_replicas(study)
+    if study.accuracy_vs_cost is not None:
+        check_accuracy_vs_cost(study.accuracy_vs_cost, study.scenes)
+    if study.timestep_stability is not None:
+        check_timestep_stability(study.timestep_stability)
+    conv = study.lattice_sum_convergence
+    if conv is not None:
+        check_box("lattice_sum_convergence.cost_cells", conv.cost_lattice, conv.cost_cells,
+                  max(conv.cost_h))
+    if study.free_surfaces is not None:
+        check_free_surfaces(study.free_surfaces)
+    check_map_boxes(study.stability_map)

@@ -1,0 +1,2 @@
+"""The particle core: weight functions, lattices, neighbour search, potentials, integrators,
+runs and their diagnostics."""

@@ -1,0 +1,192 @@
+"""Molecular dynamics of smooth particles under the density potentials.
+
+`simulate` integrates a `ParticleSystem` under a `DensityPotential`, saving a frame every
+`stride` steps, and stops at the first step whose energy is non-finite or has run away
+(`BlowUp` carries the step and the cause).  `progress_log` makes a progress callback that
+logs steps, simulated time, energy error and an ETA.
+"""
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from spamcore.core import analysis, integrators, kernels, neighbours, potentials
+from spamcore.core.potentials import Coefficients
+
+E_FLOOR = 1e-12  # energy scale below which a run's |E0| does not set the blow-up limit
+STOPPED = -1  # status of a run its progress callback stopped
+STATUS = {**integrators.STATUS, STOPPED: "stopped early"}
+
+
+class BlowUp(RuntimeError):
+    """A run stopped because its energy became non-finite or ran away."""
+
+    def __init__(self, step, cause, trajectory=None):
+        super().__init__(f"blow-up at step {step}: {cause}")
+        self.step, self.cause, self.trajectory = step, cause, trajectory
+
+
+@dataclass(frozen=True)
+class DensityPotential:
+    """Φ = Σ_i [a_ρ ½(ρ_i − ρ0)² + a_∇ ½|∇ρ_i|² + a_c (½(ρ_xx − ρ_yy)² + 2ρ_xy²)_i] with
+    weight function `kernel` of range h (see `spamcore.core.potentials`)."""
+
+    kernel: str
+    h: float
+    coefficients: Coefficients = Coefficients()
+    rho0: float = 1.0
+
+    def energy_and_forces(self, positions, box, masses):
+        """({term: energy}, forces (N, 2)) at the given positions (pair list built afresh)."""
+        pos = np.ascontiguousarray(positions, dtype=np.float64)
+        box = np.asarray(box, dtype=np.float64)
+        neighbours.check_box(box, self.h)
+        ii, jj = neighbours.pair_list(pos, box, self.h)
+        force = np.empty_like(pos)
+        energies = potentials.forces(pos, box, np.asarray(masses, dtype=np.float64), ii, jj,
+                                     kernels.kernel(self.kernel).id, float(self.h),
+                                     self.coefficients.array(), float(self.rho0), force,
+                                     potentials.pair_workspace(ii.size))
+        return dict(zip(potentials.TERMS, energies, strict=True)), force
+
+
+def site_density(positions, box, masses, kernel, h):
+    """ρ_i = Σ_j m_j w(r_ij) at every particle (self term included)."""
+    pos = np.ascontiguousarray(positions, dtype=np.float64)
+    box = np.asarray(box, dtype=np.float64)
+    neighbours.check_box(box, h)
+    ii, jj = neighbours.pair_list(pos, box, h)
+    return potentials.density(pos, box, np.asarray(masses, dtype=np.float64), ii, jj,
+                              kernels.kernel(kernel).id, float(h))
+
+
+def stress_free_rho0(system, kernel, h):
+    """Mean site density of the perfect lattice: the ρ0 that makes it a stress-free start."""
+    return float(np.mean(site_density(system.lattice_sites, system.box, system.masses,
+                                      kernel, h)))
+
+
+@dataclass
+class Trajectory:
+    """Saved frames of a run: time, positions, velocities and energies per frame."""
+
+    times: np.ndarray  # (F,)
+    positions: np.ndarray  # (F, N, 2), unwrapped
+    velocities: np.ndarray  # (F, N, 2)
+    kinetic_energy: np.ndarray  # (F,)
+    potential_energy: np.ndarray  # (F, len(potentials.TERMS))
+    status: str = "ok"
+    failed_step: int | None = None
+    rebuilds: int = 0
+    info: dict = field(default_factory=dict)
+
+    @property
+    def total_energy(self):
+        return self.kinetic_energy + self.potential_energy.sum(axis=1)
+
+
+def simulate(system, potential, integrator, dt, steps, stride, *, skin=None, blowup=1.0,
+             progress=None, raise_on_blowup=True, friction=0.0):
+    """Integrate `steps` steps of size dt, saving every `stride`-th step (and step 0).
+
+    skin: Verlet skin of the pair list (default 0.1 h).  blowup: the run stops when
+    |E − E0| > blowup × max(|E0|, E_FLOOR) or E is not finite; then `BlowUp` is raised (or,
+    with raise_on_blowup=False, the frames so far are returned with the status).
+    progress(steps_done, frames) is called after each frame, and at least every tenth of the
+    run (see `progress_chunk`; frames: list of (step, positions, velocities, kinetic,
+    potential energies), ending with the current state); when it returns True the run stops
+    there with status "stopped early", the current state its last frame.  friction ζ ≥ 0
+    damps the velocities by e^{−ζ dt} every step (see `spamcore.integrators`).
+    """
+    if dt <= 0 or steps < 0 or stride < 1 or (steps and steps % stride) or friction < 0:
+        raise ValueError(f"need dt > 0, steps ≥ 0, a stride ≥ 1 dividing steps and friction "
+                         f"≥ 0; got dt={dt}, steps={steps}, stride={stride}, friction={friction}")
+    h = float(potential.h)
+    box = np.asarray(system.box, dtype=np.float64)
+    neighbours.check_box(box, h)
+    skin = 0.1 * h if skin is None else float(skin)
+    kid = kernels.kernel(potential.kernel).id
+    integ = integrators.integrator(integrator).id
+    pos = np.array(system.positions, dtype=np.float64)
+    vel = np.array(system.velocities, dtype=np.float64)
+    masses = np.asarray(system.masses, dtype=np.float64)
+    coeffs, rho0 = potential.coefficients.array(), float(potential.rho0)
+
+    ii, jj = neighbours.pair_list(pos, box, h + skin)
+    ref = pos.copy()
+    force = np.empty_like(pos)
+    energies = potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force,
+                                 potentials.pair_workspace(ii.size))
+    kinetic = 0.5 * float(np.sum(masses[:, None] * vel**2))
+    e_start = kinetic + sum(energies)
+
+    frames = [(0, pos.copy(), vel.copy(), kinetic, energies)]
+    rebuilds, status, failed = 1, integrators.OK, None
+    chunk = stride if progress is None else progress_chunk(stride, steps)
+    for done in range(chunk, steps + 1, chunk):
+        status, n, ii, jj, energies, kinetic, nb = integrators.advance(
+            pos, vel, force, masses, box, kid, h, coeffs, rho0, integ, float(dt), chunk,
+            ii, jj, ref, skin, e_start, float(blowup), E_FLOOR, float(friction))
+        rebuilds += nb
+        if status != integrators.OK:
+            failed = done - chunk + n
+            break
+        current = (done, pos.copy(), vel.copy(), kinetic, energies)
+        if done % stride == 0:
+            frames.append(current)
+        if progress is not None and progress(done, frames if done % stride == 0
+                                             else [*frames, current]):
+            if done % stride:
+                frames.append(current)  # the state at which the run stopped
+            status = STOPPED
+            break
+    traj = _trajectory(frames, dt, STATUS[status], failed, rebuilds)
+    if failed is not None and raise_on_blowup:
+        raise BlowUp(failed, traj.status, traj)
+    return traj
+
+
+def progress_chunk(stride, steps, parts=10):
+    """Steps between progress calls: the largest divisor of stride that is at most
+    steps / parts, so that progress is reported at least every 1/parts of the run."""
+    limit = max(1, steps // parts)
+    return max(d for d in range(1, min(stride, limit) + 1) if stride % d == 0)
+
+
+def _trajectory(frames, dt, status, failed, rebuilds):
+    steps, pos, vel, kin, pot = zip(*frames, strict=True)
+    return Trajectory(
+        times=np.array(steps, dtype=np.float64) * dt,
+        positions=np.array(pos),
+        velocities=np.array(vel),
+        kinetic_energy=np.array(kin),
+        potential_energy=np.array(pot),
+        status=status,
+        failed_step=failed,
+        rebuilds=rebuilds,
+    )
+
+
+def whole_steps(duration, dt, name="duration"):
+    """duration / dt as a whole number of steps; a clear error when dt does not divide it
+    (to round-off)."""
+    n = int(round(duration / dt))
+    if n < 1 or abs(n * dt - duration) > 1e-9 * duration:
+        raise ValueError(f"dt = {dt:g} must divide {name} = {duration:g}")
+    return n
+
+
+def progress_log(logger, name, steps, dt, label="energy error"):
+    """A progress callback (steps_done, frames) of `simulate` that logs the steps done,
+    the simulated time, (E − E0)/|E0| (as `label`) and an ETA."""
+    start = time.perf_counter()
+
+    def log(done, frames):
+        energies = [frames[k][3] + sum(frames[k][4]) for k in (0, -1)]  # frame 0: t = 0
+        eta = (time.perf_counter() - start) * (steps - done) / done
+        logger.info("%s: %d/%d steps (%.0f%%), t = %.6g, %s %.3e, ETA %.0f s", name, done,
+                    steps, 100 * done / steps, done * dt, label,
+                    analysis.energy_error(energies)[-1], eta)
+
+    return log

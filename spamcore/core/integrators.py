@@ -1,0 +1,171 @@
+"""Time integrators for dq/dt = v, dv/dt = F(q)/m, in numba, with a Verlet-skin pair list.
+
+* ``rk4``: the classic fourth-order Runge–Kutta of the paper (four force evaluations a step);
+* ``verlet``: velocity Verlet, v += ½dt a; q += dt v; a = a(q); v += ½dt a (one evaluation);
+* ``rk2``: the second-order midpoint Runge–Kutta, q_½ = q + ½dt v, v_½ = v + ½dt a(q);
+  q += dt v_½, v += dt a(q_½) (two evaluations).  Its amplification factor on an oscillator,
+  |1 + iωdt − (ωdt)²/2|² = 1 + (ωdt)⁴/4, exceeds 1 at every dt: no stable interval.
+
+With friction ζ > 0, every step ends with v ← v e^{−ζ dt} (light damping, split from the
+conservative step; ζ = 0 leaves the step untouched).
+
+All three move the total momentum only by round-off: every stage adds Σ_i F_i = 0 (pair
+forces).  Forces come from `potentials.forces` over a pair list of cutoff h + skin, rebuilt
+when a particle may have moved more than half the skin since the last build.
+
+`INTEGRATORS` is the registry: force evaluations per step, the largest stable ω dt on an
+oscillator (RK4 |R(iy)|² = 1 − y⁶/72 + y⁸/576 ≤ 1 for y ≤ 2√2; Verlet y ≤ 2; RK2 none), and
+the colour and marker in figures.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit
+
+from spamcore.core import potentials
+from spamcore.core.neighbours import minimum_image, pair_list
+from spamcore.core.registry import lookup, numbered
+
+
+@dataclass(frozen=True)
+class Integrator:
+    """A time integrator: force evaluations per step, the largest stable ω dt on an
+    oscillator (None: no stable interval), and its colour and marker in figures."""
+
+    name: str
+    evaluations: int
+    stability_boundary: float | None
+    colour: str
+    marker: str
+    id: int = -1  # set by the registry: the integrator's number in numba code
+
+
+INTEGRATORS = numbered(
+    Integrator("rk4", 4, 2.0 * np.sqrt(2.0), "tab:blue", "o"),
+    Integrator("verlet", 1, 2.0, "tab:orange", "s"),
+    Integrator("rk2", 2, None, "tab:purple", "^"),
+)
+RK4, VERLET, RK2 = (INTEGRATORS[name].id for name in ("rk4", "verlet", "rk2"))
+OK, NONFINITE, ENERGY_EXPLODED = 0, 1, 2
+STATUS = {OK: "ok", NONFINITE: "non-finite positions or energy",
+          ENERGY_EXPLODED: "energy error above the blow-up limit"}
+
+
+def integrator(name):
+    """The registry entry of an integrator; a clear error for an unknown name."""
+    return lookup(INTEGRATORS, name, "integrator")
+
+
+@njit(cache=True)
+def _needs_rebuild(pos, vel, ref, box, dt, skin):
+    """True when a particle may have left the skin: 2 (max |q − q_ref| + 2 dt max|v|) > skin."""
+    dmax2, vmax2 = 0.0, 0.0
+    for k in range(pos.shape[0]):
+        dx = minimum_image(pos[k, 0] - ref[k, 0], box[0])
+        dy = minimum_image(pos[k, 1] - ref[k, 1], box[1])
+        dmax2 = max(dmax2, dx * dx + dy * dy)
+        vmax2 = max(vmax2, vel[k, 0] ** 2 + vel[k, 1] ** 2)
+    return 2.0 * (np.sqrt(dmax2) + 2.0 * dt * np.sqrt(vmax2)) > skin
+
+
+@njit(cache=True)
+def _rk4_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h, coeffs, rho0, geo, work):
+    """One RK4 step; on entry `force` is F(q), on exit F(q_new). Returns the energies at q_new.
+
+    work: scratch (5, N, 2) for q0, v0, Σ weights × v_stage, Σ weights × a_stage, v_stage.
+    """
+    n = pos.shape[0]
+    q0, v0, dq, dv, vs = work[0], work[1], work[2], work[3], work[4]
+    q0[:] = pos
+    v0[:] = vel
+    dq[:] = vel
+    vs[:] = vel  # v of the previous stage
+    for k in range(n):
+        for d in range(2):
+            dv[k, d] = force[k, d] * inv_m[k, 0]
+    for frac, weight in ((0.5, 2.0), (0.5, 2.0), (1.0, 1.0)):  # stages 2, 3, 4
+        for k in range(n):
+            for d in range(2):
+                pos[k, d] = q0[k, d] + frac * dt * vs[k, d]
+                vs[k, d] = v0[k, d] + frac * dt * force[k, d] * inv_m[k, 0]
+        potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, geo)
+        for k in range(n):
+            for d in range(2):
+                dq[k, d] += weight * vs[k, d]
+                dv[k, d] += weight * force[k, d] * inv_m[k, 0]
+    for k in range(n):
+        for d in range(2):
+            pos[k, d] = q0[k, d] + (dt / 6.0) * dq[k, d]
+            vel[k, d] = v0[k, d] + (dt / 6.0) * dv[k, d]
+    return potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, geo)
+
+
+@njit(cache=True)
+def _verlet_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h, coeffs, rho0, geo):
+    """One velocity-Verlet step; `force` is F(q) on entry and F(q_new) on exit."""
+    vel += 0.5 * dt * force * inv_m
+    pos += dt * vel
+    energies = potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, geo)
+    vel += 0.5 * dt * force * inv_m
+    return energies
+
+
+@njit(cache=True)
+def _rk2_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h, coeffs, rho0, geo, work):
+    """One midpoint-RK2 step; `force` is F(q) on entry and F(q_new) on exit.
+
+    work: scratch (5, N, 2); rows 0 and 1 hold q and v_½.
+    """
+    q0, vhalf = work[0], work[1]
+    q0[:] = pos
+    vhalf[:] = vel + 0.5 * dt * force * inv_m
+    pos += 0.5 * dt * vel
+    potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, geo)
+    pos[:] = q0 + dt * vhalf
+    vel += dt * force * inv_m
+    return potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, geo)
+
+
+@njit(cache=True)
+def advance(pos, vel, force, masses, box, kid, h, coeffs, rho0, integrator, dt, nsteps,
+            ii, jj, ref, skin, e_start, blowup, e_floor, friction=0.0):
+    """Advance `nsteps` steps in place (pos, vel, force, ref updated), damped by friction ζ.
+
+    Returns (status, steps done, ii, jj, potential energies, kinetic energy, rebuilds).
+    status is OK, NONFINITE or ENERGY_EXPLODED (|E − E_start| > blowup max(|E_start|,
+    e_floor)); the run stops at the first step that fails.
+    """
+    inv_m = np.empty((masses.size, 1))
+    inv_m[:, 0] = 1.0 / masses
+    energies = (0.0, 0.0, 0.0)
+    kinetic = 0.0
+    rebuilds = 0
+    limit = blowup * max(abs(e_start), e_floor)
+    geo = potentials.pair_workspace(ii.size)  # scratch of potentials.forces
+    work = np.empty((5, pos.shape[0], 2))  # scratch of the RK4 stages
+    decay = np.exp(-friction * dt)
+    for step in range(nsteps):
+        if _needs_rebuild(pos, vel, ref, box, dt, skin):
+            ii, jj = pair_list(pos, box, h + skin)
+            ref[:] = pos
+            rebuilds += 1
+            geo = potentials.pair_workspace(ii.size)
+        if integrator == RK4:
+            energies = _rk4_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h,
+                                 coeffs, rho0, geo, work)
+        elif integrator == RK2:
+            energies = _rk2_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h,
+                                 coeffs, rho0, geo, work)
+        else:
+            energies = _verlet_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h,
+                                    coeffs, rho0, geo)
+        if friction > 0.0:
+            vel *= decay
+        kinetic = 0.5 * np.sum(masses * (vel[:, 0] ** 2 + vel[:, 1] ** 2))
+        total = kinetic + energies[0] + energies[1] + energies[2]
+        if not np.isfinite(total):
+            return NONFINITE, step + 1, ii, jj, energies, kinetic, rebuilds
+        if abs(total - e_start) > limit:
+            return ENERGY_EXPLODED, step + 1, ii, jj, energies, kinetic, rebuilds
+    return OK, nsteps, ii, jj, energies, kinetic, rebuilds

@@ -1,0 +1,114 @@
+"""O(N) neighbour search in a rectangular periodic box: cell lists in numba.
+
+`pair_list` returns every pair i < j whose minimum-image distance is below the cutoff,
+each pair once; it is one numba function, called alike from Python and from numba code.
+`minimum_image` is a NumPy ufunc that numba code calls on numbers too.  The physics needs
+the minimum image to be the only image within the range h of the weight function, i.e. box
+lengths of at least 2h (`check_box`); a Verlet skin may take the list's cutoff beyond h.
+"""
+
+import numpy as np
+from numba import njit, vectorize
+
+
+def check_box(box, cutoff):
+    """Raise a clear error when a box length is shorter than 2 × cutoff (images would alias)."""
+    for axis, length in zip("xy", box, strict=True):
+        if length < 2.0 * cutoff:
+            raise ValueError(
+                f"box length L{axis} = {length:.6g} is shorter than 2h = {2.0 * cutoff:.6g}; "
+                "use more cells or a shorter range h"
+            )
+
+
+@vectorize(["float64(float64, float64)"], cache=True)
+def minimum_image(d, length):
+    """d − L round(d/L): the periodic image of a separation closest to zero (elementwise:
+    separation vectors (…, 2) against a box (2,) broadcast)."""
+    return d - length * np.floor(d / length + 0.5)
+
+
+@njit(cache=True)
+def _cell_offsets(ncell):
+    """Distinct neighbouring-cell offsets along one axis (−1, 0, 1 folded for < 3 cells)."""
+    if ncell >= 3:
+        return np.array([-1, 0, 1])
+    if ncell == 2:
+        return np.array([0, 1])
+    return np.array([0])
+
+
+@njit(cache=True)
+def _bin(pos, box, ncx, ncy):
+    """Counting sort of particles into ncx × ncy cells: (start, order) CSR arrays."""
+    n = pos.shape[0]
+    cell = np.empty(n, dtype=np.int64)
+    for k in range(n):
+        cx = int(np.floor(pos[k, 0] / box[0] * ncx)) % ncx
+        cy = int(np.floor(pos[k, 1] / box[1] * ncy)) % ncy
+        cell[k] = cx + ncx * cy
+    start = np.zeros(ncx * ncy + 1, dtype=np.int64)
+    for k in range(n):
+        start[cell[k] + 1] += 1
+    for c in range(ncx * ncy):
+        start[c + 1] += start[c]
+    fill = start[:-1].copy()
+    order = np.empty(n, dtype=np.int64)
+    for k in range(n):
+        order[fill[cell[k]]] = k
+        fill[cell[k]] += 1
+    return cell, start, order
+
+
+@njit(cache=True)
+def _pairs(pos, box, cutoff, store, ii, jj):
+    """Count (store=False) or write (store=True) the pairs i < j within the cutoff."""
+    ncx = max(1, int(box[0] // cutoff))
+    ncy = max(1, int(box[1] // cutoff))
+    cell, start, order = _bin(pos, box, ncx, ncy)
+    offx = _cell_offsets(ncx)
+    offy = _cell_offsets(ncy)
+    rc2 = cutoff * cutoff
+    count = 0
+    for i in range(pos.shape[0]):
+        cx = cell[i] % ncx
+        cy = cell[i] // ncx
+        for ox in offx:
+            for oy in offy:
+                c = (cx + ox) % ncx + ncx * ((cy + oy) % ncy)
+                for s in range(start[c], start[c + 1]):
+                    j = order[s]
+                    if j <= i:
+                        continue
+                    dx = minimum_image(pos[i, 0] - pos[j, 0], box[0])
+                    dy = minimum_image(pos[i, 1] - pos[j, 1], box[1])
+                    if dx * dx + dy * dy < rc2:
+                        if store:
+                            ii[count] = i
+                            jj[count] = j
+                        count += 1
+    return count
+
+
+@njit(cache=True)
+def pair_list(positions, box, cutoff):
+    """Index arrays (i, j), i < j, of all pairs with minimum-image distance r_ij < cutoff;
+    positions (N, 2) and box (2,) float64 arrays.
+
+    Cost O(N): particles are binned into cells no shorter than the cutoff and only
+    neighbouring cells are searched.
+    """
+    dummy = np.empty(0, dtype=np.int64)
+    n = _pairs(positions, box, cutoff, False, dummy, dummy)
+    ii = np.empty(n, dtype=np.int64)
+    jj = np.empty(n, dtype=np.int64)
+    _pairs(positions, box, cutoff, True, ii, jj)
+    return ii, jj
+
+
+def brute_force_pair_list(positions, box, cutoff):
+    """Reference O(N²) NumPy version of `pair_list` (for tests and benchmarks)."""
+    pos = np.asarray(positions, dtype=np.float64)
+    d = minimum_image(pos[:, None, :] - pos[None, :, :], np.asarray(box, dtype=np.float64))
+    i, j = np.nonzero(np.triu(np.einsum("ijk,ijk->ij", d, d) < cutoff**2, k=1))
+    return i, j

@@ -1,0 +1,179 @@
+"""Density-dependent potentials and their analytic forces, in numba.
+
+With ρ_i = Σ_j m_j w(r_ij) (self term included), (∇ρ)_i = Σ_j m_j ∇_i w(r_ij) and the
+curvatures (ρ_ab)_i = Σ_j m_j ∂_a∂_b w(r_ij):
+
+    Φ = Σ_i [ a_ρ ½ (ρ_i − ρ0)² + a_∇ ½ |∇ρ_i|² + a_c (½ (ρ_xx − ρ_yy)_i² + 2 (ρ_xy)_i²) ].
+
+For a pair (i, j), x = r_i − r_j = r (cos θ, sin θ), e = x/r, H = w″ e eᵀ + (w′/r)(1 − e eᵀ)
+(the Hessian of w(|x|)) and s(r) = w″ − w′/r:
+
+* the curvature term is a_c ½ Σ_i (A_i² + B_i²) with A_i + i B_i = Σ_j m_j s(r_ij) e^{2iθ_ij}
+  (ρ_xx − ρ_yy = s cos 2θ, 2ρ_xy = s sin 2θ per pair), which vanishes on lattices with
+  three-, four- or six-fold symmetry;
+* the force on i is
+
+    F_i = −a_ρ [(ρ_i − ρ0) m_j + (ρ_j − ρ0) m_i] w′ e − a_∇ H (m_j ∇ρ_i − m_i ∇ρ_j)
+          − a_c [P ∇(s cos 2θ) + Q ∇(s sin 2θ)],   P = m_j A_i + m_i A_j, Q = m_j B_i + m_i B_j,
+
+  with ∇(s cos 2θ) = s′ cos 2θ e − (2s/r) sin 2θ e_θ, ∇(s sin 2θ) = s′ sin 2θ e +
+  (2s/r) cos 2θ e_θ, e_θ = (−sin θ, cos θ) and s′ = w‴ − w″/r + w′/r² (hence w‴);
+
+and F_j gets the opposite (Newton's third law pair by pair).
+
+The coefficients (a_ρ, a_∇, a_c) are a `Coefficients`; a potential label (`POTENTIALS`:
+rho, rho_grad, rho_curv, rho_grad_curv) names the terms switched on.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit
+
+from spamcore.core import kernels
+from spamcore.core.neighbours import minimum_image
+
+TERMS = ("rho", "grad", "curv")  # order of the coefficients and of the energies returned
+POTENTIALS = ("rho", "rho_grad", "rho_curv", "rho_grad_curv")  # the terms switched on
+GEO = 7  # rows of the per-pair scratch: e_x, e_y, w′, w′/r, s = w″ − w′/r, s′, 1/r
+
+
+@dataclass(frozen=True)
+class Coefficients:
+    """a_ρ, a_∇, a_c of Φ = Σ_i [a_ρ ½(ρ_i − ρ0)² + a_∇ ½|∇ρ_i|² + a_c (½(ρxx − ρyy)² + 2ρxy²)]."""
+
+    rho: float = 1.0
+    grad: float = 0.0
+    curv: float = 0.0
+
+    def array(self):
+        """(a_ρ, a_∇, a_c) as the float64 array of the numba code."""
+        return np.array([self.rho, self.grad, self.curv], dtype=np.float64)
+
+    def switched(self, potential):
+        """These coefficients with only the terms of a potential label on (`POTENTIALS`)."""
+        if potential not in POTENTIALS:
+            raise ValueError(f"potential must be one of {list(POTENTIALS)}, got {potential!r}")
+        return Coefficients(self.rho, self.grad if "grad" in potential else 0.0,
+                            self.curv if "curv" in potential else 0.0)
+
+
+@njit(cache=True)
+def pair_workspace(npairs):
+    """Scratch array of `forces` for a pair list of npairs pairs (reused between calls)."""
+    return np.empty((GEO, npairs))
+
+
+@njit(cache=True)
+def _pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_grad, with_curv):
+    """ρ_i and (if with_grad) ∇ρ_i, (if with_curv) the curvatures A_i, B_i, in one pass
+    over the pairs.
+
+    Stores per pair p in geo[:, p] what the force pass needs (rows of GEO; a row per
+    quantity, so that a pass reads only the rows its terms use), so that
+    H v = (w′/r) v + s e (e·v); a pair beyond the range (r ≥ h: w and its derivatives
+    vanish) gets w′ = 0 and is skipped by the force pass.
+    """
+    n = masses.size
+    w0 = kernels.derivatives(kid, 0.0, h)[0]
+    rho = masses * w0
+    grad = np.zeros((n, 2))
+    curv = np.zeros((n, 2))  # A = ρ_xx − ρ_yy, B = 2 ρ_xy
+    h2 = h * h
+    for p in range(ii.size):
+        i, j = ii[p], jj[p]
+        x = minimum_image(pos[i, 0] - pos[j, 0], box[0])
+        y = minimum_image(pos[i, 1] - pos[j, 1], box[1])
+        r2 = x * x + y * y
+        if r2 >= h2:  # in the pair list's skin, out of range
+            geo[2, p] = 0.0
+            continue
+        if r2 == 0.0:  # coincident: density only, no force (see `forces`)
+            rho[i] += masses[j] * w0
+            rho[j] += masses[i] * w0
+            geo[2, p] = 0.0
+            continue
+        r = np.sqrt(r2)
+        w, w1, w2, w3 = kernels.derivatives(kid, r, h)
+        ir = 1.0 / r
+        ex, ey = x * ir, y * ir
+        t = w1 * ir
+        s = w2 - t
+        geo[0, p] = ex
+        geo[1, p] = ey
+        geo[2, p] = w1
+        geo[3, p] = t
+        geo[4, p] = s
+        mi, mj = masses[i], masses[j]
+        rho[i] += mj * w
+        rho[j] += mi * w
+        if with_grad:
+            gx, gy = w1 * ex, w1 * ey
+            grad[i, 0] += mj * gx
+            grad[i, 1] += mj * gy
+            grad[j, 0] -= mi * gx
+            grad[j, 1] -= mi * gy
+        if with_curv:
+            geo[5, p] = w3 - s * ir  # s′ = w‴ − w″/r + w′/r²
+            geo[6, p] = ir
+            a, b = s * (ex * ex - ey * ey), s * 2.0 * ex * ey  # even in x: same at both ends
+            curv[i, 0] += mj * a
+            curv[i, 1] += mj * b
+            curv[j, 0] += mi * a
+            curv[j, 1] += mi * b
+    return rho, grad, curv
+
+
+@njit(cache=True)
+def forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, geo):
+    """Write −∂Φ/∂r_i into `force` (N, 2); return the energies (Φ_ρ, Φ_∇ρ, Φ_∇∇ρ).
+
+    coeffs = (a_ρ, a_∇, a_c); geo: scratch (GEO, ≥ len(ii)), see `pair_workspace`.
+    An exactly coincident pair (r = 0, which a minimiser can reach by symmetry when surface
+    particles pair up) adds its density but no force: w′(0) = 0 makes its Φ_ρ force vanish,
+    its Φ_∇∇ρ force has no limit there, and its Φ_∇ρ force a_∇ w″(0)(m_j∇ρ_i − m_i∇ρ_j) is
+    left out.
+    """
+    a_rho, a_grad, a_curv = coeffs[0], coeffs[1], coeffs[2]
+    rho, grad, curv = _pair_sums(pos, box, masses, ii, jj, kid, h, geo, a_grad != 0.0,
+                                 a_curv != 0.0)
+    drho = rho - rho0
+    force[:] = 0.0
+    for p in range(ii.size):
+        w1 = geo[2, p]
+        if w1 == 0.0:  # beyond the range
+            continue
+        i, j = ii[p], jj[p]
+        ex, ey = geo[0, p], geo[1, p]
+        mi, mj = masses[i], masses[j]
+        c = a_rho * (drho[i] * mj + drho[j] * mi) * w1
+        fx, fy = c * ex, c * ey
+        if a_grad != 0.0:
+            vx = mj * grad[i, 0] - mi * grad[j, 0]
+            vy = mj * grad[i, 1] - mi * grad[j, 1]
+            t, s = geo[3, p], geo[4, p]
+            sev = s * (ex * vx + ey * vy)
+            fx += a_grad * (t * vx + sev * ex)
+            fy += a_grad * (t * vy + sev * ey)
+        if a_curv != 0.0:
+            s, ds, ir = geo[4, p], geo[5, p], geo[6, p]
+            c2, s2 = ex * ex - ey * ey, 2.0 * ex * ey
+            pa = mj * curv[i, 0] + mi * curv[j, 0]
+            qb = mj * curv[i, 1] + mi * curv[j, 1]
+            radial = a_curv * ds * (pa * c2 + qb * s2)
+            tangential = a_curv * 2.0 * s * ir * (qb * c2 - pa * s2)
+            fx += radial * ex - tangential * ey
+            fy += radial * ey + tangential * ex
+        force[i, 0] -= fx
+        force[i, 1] -= fy
+        force[j, 0] += fx
+        force[j, 1] += fy
+    return (0.5 * a_rho * np.sum(drho * drho), 0.5 * a_grad * np.sum(grad * grad),
+            0.5 * a_curv * np.sum(curv * curv))
+
+
+@njit(cache=True)
+def density(pos, box, masses, ii, jj, kid, h):
+    """Site densities ρ_i = Σ_j m_j w(r_ij), self term included."""
+    return _pair_sums(pos, box, masses, ii, jj, kid, h, np.empty((GEO, ii.size)), False,
+                      False)[0]

@@ -1,0 +1,98 @@
+"""The one style of every figure: matplotlib settings, panel layouts, and the labels and
+colours of lattices, weight functions, integrators, potentials and verdicts (the first three
+read from the core's registries)."""
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+from spamcore.core import integrators, kernels, lattices  # noqa: E402
+from spamcore.studies.stability import NO_VERDICT, NOT_RUN, SOFT, STABLE, UNSTABLE  # noqa: E402
+
+STYLE = {
+    "figure.figsize": (7.0, 3.2),
+    "font.size": 9,
+    "axes.labelsize": 9,
+    "legend.fontsize": 8,
+    "lines.linewidth": 1.3,
+    "savefig.dpi": 200,
+    "savefig.bbox": "tight",
+}
+WIDTH = 7.0  # inches: the width of a journal page
+H_LABEL = "range of the weight function h  [(V/N)$^{1/2}$]"
+POTENTIAL_LABEL = {
+    "rho": r"$\Phi_\rho$",
+    "rho_grad": r"$\Phi_\rho + \Phi_{\nabla\rho}$",
+    "rho_curv": r"$\Phi_\rho + \Phi_{\nabla\nabla\rho}$",
+    "rho_grad_curv": r"$\Phi_\rho + \Phi_{\nabla\rho} + \Phi_{\nabla\nabla\rho}$",
+}
+VERDICT_COLOURS = {NOT_RUN: "white", NO_VERDICT: "0.6", UNSTABLE: "tab:red", SOFT: "orange",
+                   STABLE: "tab:green"}
+
+
+def subplots(nrows=1, ncols=1, height=3.2, **kwargs):
+    """A figure of the page's width with a grid of axes (constrained layout, the style)."""
+    with plt.rc_context(STYLE):
+        return plt.subplots(nrows, ncols, figsize=(WIDTH, height), layout="constrained",
+                            **kwargs)
+
+
+def figure(height):
+    """An empty figure of the page's width (constrained layout, the style)."""
+    with plt.rc_context(STYLE):
+        return plt.figure(figsize=(WIDTH, height), layout="constrained")
+
+
+def lattice_style(name):
+    """Colour and line style of a lattice's curves."""
+    lat = lattices.lattice(str(name))
+    return {"color": lat.colour, "linestyle": lat.linestyle}
+
+
+def kernel_title(name):
+    return kernels.kernel(str(name)).label
+
+
+def kernel_colour(name):
+    return kernels.kernel(str(name)).colour
+
+
+def integrator_style(name):
+    """(colour, marker) of an integrator's points."""
+    integ = integrators.integrator(str(name))
+    return integ.colour, integ.marker
+
+
+def kernel_panels(ds, nrows=1, height=3.2):
+    """Figure with one column per kernel of ds (shared x = h), titled by kernel."""
+    fig, axes = subplots(nrows, ds.sizes["kernel"], height, sharex=True, squeeze=False)
+    for col, kernel in enumerate(ds.kernel.values):
+        axes[0, col].set_title(kernel_title(kernel), fontsize=9)
+        axes[-1, col].set_xlabel(H_LABEL)
+    return fig, axes
+
+
+def lattice_curves(ax, da, **style):
+    """One curve per lattice of da against h."""
+    for lat in da.lattice.values:
+        ax.plot(da.h, da.sel(lattice=lat), label=str(lat), **{**lattice_style(lat), **style})
+
+
+LINESTYLE_NAMES = {"-": "solid", ":": "dotted", "--": "dashed", "-.": "dash-dot"}
+
+
+def kernel_linestyle(name):
+    return kernels.kernel(str(name)).linestyle
+
+
+def kernel_linestyle_key(names):
+    """'solid: lucy, dotted: smooth': which line style is which kernel."""
+    return ", ".join(f"{LINESTYLE_NAMES[kernel_linestyle(k)]}: {k}" for k in names)
+
+
+def potential_formula(a_rho, a_grad, a_curv):
+    """Φ of the terms switched on, for titles: a_ρ Φ_ρ + a_∇ Φ_∇ρ + a_c Φ_∇∇ρ."""
+    terms = [(a_rho, r"\Phi_\rho"), (a_grad, r"\Phi_{\nabla\rho}"),
+             (a_curv, r"\Phi_{\nabla\nabla\rho}")]
+    return "$" + " + ".join(("" if a == 1 else f"{a:g}") + t for a, t in terms if a) + "$"

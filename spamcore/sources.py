@@ -1,0 +1,93 @@
+"""The package's own source files: which of them a script imports, and a hash of them all.
+
+`imported_files(path, package_dir)` follows the `import` statements of a Python file (its
+own, those of every spamcore module it reaches, and the `__init__.py` of every package on the
+way) and returns the spamcore source files it runs.  The workflow makes these the code inputs
+of each rule, so that editing a module reruns exactly the rules whose scripts import it.
+`source_hash` keys the numba cache (see `spamcore/__init__.py`); `resolve` imports a
+function named "module:function".
+"""
+
+import ast
+import hashlib
+import importlib
+from pathlib import Path
+
+PACKAGE = "spamcore"
+
+
+def module_file(name, package_dir):
+    """The file of the dotted module `name` (`spamcore.x.y`) below package_dir, or None."""
+    parts = name.split(".")
+    if parts[0] != PACKAGE:
+        return None
+    base = Path(package_dir).joinpath(*parts[1:])
+    for candidate in (base.with_suffix(".py"), base / "__init__.py"):
+        if candidate.is_file():
+            return candidate
+    return None
+
+
+def _package_of(path, package_dir):
+    """Dotted name of the package that holds the file `path` (for relative imports)."""
+    relative = Path(path).resolve().relative_to(Path(package_dir).resolve().parent)
+    return ".".join(relative.parent.parts)
+
+
+def imported_names(path, package_dir):
+    """Dotted names a file imports (every import statement, relative ones resolved): for
+    `from a import b`, both `a` and `a.b` (b may be a module)."""
+    tree = ast.parse(Path(path).read_text(), filename=str(path))
+    names = []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            names += [alias.name for alias in node.names]
+        elif isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            if node.level:
+                package = _package_of(path, package_dir).split(".")
+                package = package[:len(package) - node.level + 1]
+                base = ".".join([*package, *([base] if base else [])])
+            names.append(base)
+            names += [f"{base}.{alias.name}" for alias in node.names]
+    return names
+
+
+def _with_parents(name):
+    """`a.b.c` → `a`, `a.b`, `a.b.c`: importing a module runs its packages' __init__."""
+    parts = name.split(".")
+    return [".".join(parts[:k]) for k in range(1, len(parts) + 1)]
+
+
+def imported_files(path, package_dir, modules=()):
+    """Sorted spamcore source files that the file `path` (and the dotted `modules`) import,
+    directly or through other spamcore modules."""
+    seen, todo = set(), [*imported_names(path, package_dir), *modules]
+    while todo:
+        for name in _with_parents(todo.pop()):
+            found = module_file(name, package_dir)
+            if found is not None and found not in seen:
+                seen.add(found)
+                todo += imported_names(found, package_dir)
+    return sorted(seen)
+
+
+def package_files(package_dir):
+    """Every Python source file of the package, sorted."""
+    return sorted(Path(package_dir).rglob("*.py"))
+
+
+def source_hash(package_dir):
+    """Short sha256 of every source file of the package (paths and contents)."""
+    digest = hashlib.sha256()
+    root = Path(package_dir)
+    for path in package_files(root):
+        digest.update(str(path.relative_to(root)).encode())
+        digest.update(path.read_bytes())
+    return digest.hexdigest()[:16]
+
+
+def resolve(target):
+    """The function named by "package.module:function"."""
+    module, name = target.split(":")
+    return getattr(importlib.import_module(module), name)

@@ -1,0 +1,320 @@
+"""Free surfaces: a periodic strip (slab) of lattice with two free surfaces, relaxed.
+
+The slab fills `cells` of a lattice and a periodic box taller than the slab by `gap`
+(gap ≥ h, so no particle sees the periodic image of the other surface).  Its target
+density ρ0 is the bulk site density of the perfect lattice, so the bulk is stress-free and
+only the surface rows cost energy.  Relaxation: scipy's L-BFGS on the analytic energy and
+forces (the same cell list and numba kernels as the MD), stopped when the largest force
+component falls below `ftol`.  The surface energy per unit length of one surface is
+
+    γ = (E_slab − N e_bulk) / (2 L_x),   e_bulk = energy per particle of the periodic lattice.
+
+Drops: a patch of lattice (a square of cells, or the sites within a radius R) in a periodic box
+with a margin of empty space around it.  `drop_run` relaxes a patch, gives it random
+velocities and runs it with light damping (friction ζ), so that it explores shapes and settles
+into one; `shape_measures` says how round and how compact the cloud is.  `laplace_pressure`
+is the 2D Laplace check: a relaxed disc of radius R is compressed by its surface until the
+pressure inside, from the bulk equation of state, is Δp = γ/R.
+"""
+
+import numpy as np
+import xarray as xr
+from scipy.optimize import minimize
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
+from scipy.spatial import ConvexHull
+
+from spamcore import io
+from spamcore.core import dynamics, lattices, neighbours, system
+from spamcore.core.potentials import Coefficients
+from spamcore.theory import lattice_sums
+
+A_GRAD = ("coefficient a_grad of the gradient potential", "1")
+SURFACE_ATTRIBUTES = {
+    "surface_energy": ("surface energy per unit length gamma of the relaxed slab", "m2 l-5"),
+    "surface_energy_spread": ("highest minus lowest gamma over the relaxations' starts",
+                              "m2 l-5"),
+    "surface_energy_thick": ("gamma of the relaxed slab of twice the thickness", "m2 l-5"),
+    "residual_force": ("largest force component left after the lowest relaxation", "m2 l-5"),
+    "slab_particles": ("particles in the slab", "1"),
+    "h": ("range of the weight function", "l"),
+    "a_grad": A_GRAD,
+}
+SHAPES = ("isoperimetric", "filling", "aspect", "clusters")  # see `shape_measures`
+DROP_ATTRIBUTES = {
+    "positions": ("particle positions (unwrapped)", "l"),
+    "isoperimetric": ("P^2 / (4 pi A) of the convex hull (1: a disc, 4/pi: a square)", "1"),
+    "filling": ("N / (n A) of the hull grown by half a bond (below 1: voids, strings)", "1"),
+    "aspect": ("sqrt(lambda_max / lambda_min) of the second-moment tensor", "1"),
+    "clusters": ("pieces connected by bonds shorter than 1.5 nearest-neighbour distances",
+                 "1"),
+    "kinetic_energy": ("kinetic energy per particle", "m2 l-4"),
+    "potential_energy": ("potential energy per particle", "m2 l-4"),
+    "drop_surface_energy": ("gamma of the drop scene's relaxed slab", "m2 l-5"),
+    "radius": ("disc radius R = sqrt(N / (pi n))", "l"),
+    "pressure_jump": ("pressure inside the relaxed disc (bulk equation of state)", "m2 l-6"),
+    "laplace_pressure": ("Laplace's 2D pressure jump gamma / R", "m2 l-6"),
+    "laplace_surface_energy": ("gamma of the Laplace scene's relaxed slab", "m2 l-5"),
+    "time": ("time", "t"),
+    "a_grad": A_GRAD,
+}
+
+
+def slab(lattice, cells, gap):
+    """(positions, box) of `cells` of a lattice in a periodic box `gap` taller than it."""
+    pos, box = lattices.positions(lattice, *cells)
+    return pos.copy(), np.array([box[0], box[1] + gap])
+
+
+def bulk_potential(lattice, kernel, h, a_grad, mass=1.0):
+    """The DensityPotential Φ_ρ + a_∇ Φ_∇ρ (a_ρ = 1) whose ρ0 is the perfect lattice's site
+    density (its lattice sum)."""
+    rho0 = lattice_sums.lattice_sums(lattice, kernel, h, mass)["density"]
+    return dynamics.DensityPotential(kernel, h, Coefficients(1.0, a_grad), rho0)
+
+
+def energy_per_particle(lattice, potential, mass=1.0):
+    """e_bulk: the potential energy per particle of the perfect periodic lattice."""
+    cells = lattices.cells_for_range(lattice, potential.h)
+    pos, box = lattices.positions(lattice, *cells)
+    energies, _ = potential.energy_and_forces(pos, box, np.full(len(pos), mass))
+    return sum(energies.values()) / len(pos)
+
+
+def relax(positions, box, masses, potential, ftol=1e-9, max_iterations=20000):
+    """(relaxed positions, energy, largest force component) by L-BFGS on Φ and −F."""
+    shape = positions.shape
+
+    def fun(x):
+        energies, force = potential.energy_and_forces(x.reshape(shape), box, masses)
+        return sum(energies.values()), -force.ravel()
+
+    result = minimize(fun, positions.ravel(), jac=True, method="L-BFGS-B",
+                      options={"maxiter": max_iterations, "gtol": ftol, "ftol": 0.0,
+                               "maxcor": 30})
+    x = result.x.reshape(shape)
+    # evaluated afresh: after a failed line search result.fun may belong to the rejected trial
+    energies, force = potential.energy_and_forces(x, box, masses)
+    return x, sum(energies.values()), float(np.abs(force).max())
+
+
+def slab_cells(lattice, h, thickness):
+    """(nx, ny): the shortest periodic length beyond 2h, and rows at least thickness × h thick."""
+    return (lattices.cells_for_range(lattice, h)[0],
+            int(np.ceil(thickness * h / lattices.lattice(lattice).cell[1])))
+
+
+def surface_tension_sweep(slabs, mass=1.0):
+    """Dataset of γ over (lattice, kernel, h, a_grad) of a `Slabs` setting (see
+    `surface_energy`), its spread over the starts, and γ of a slab twice as thick."""
+    lattice_names, kernel_names = list(slabs.lattices), list(slabs.kernels)
+    h_values, a_grads = list(slabs.h), list(slabs.a_grad)
+    shape = (len(lattice_names), len(kernel_names), len(h_values), len(a_grads))
+    out = {name: np.zeros(shape) for name in ("surface_energy", "surface_energy_spread",
+                                              "residual_force", "surface_energy_thick",
+                                              "slab_particles")}
+    for index in np.ndindex(shape):
+        lat, kern, h, a = (v[k] for v, k in zip((lattice_names, kernel_names, h_values,
+                                                    a_grads), index, strict=True))
+        nx, ny = slab_cells(lat, h, slabs.thickness)
+        relaxed = [surface_energy(lat, kern, h, a, (nx, rows), ftol=slabs.ftol,
+                                  starts=slabs.starts, displacement_rms=slabs.displacement_rms,
+                                  mass=mass)
+                   for rows in (ny, 2 * ny)]
+        n = nx * ny * len(lattices.lattice(lat).basis)
+        for name, value in zip(out, (*relaxed[0], relaxed[1][0], n), strict=True):
+            out[name][index] = value
+    dims = ("lattice", "kernel", "h", "a_grad")
+    ds = xr.Dataset({k: (dims, v) for k, v in out.items()},
+                    coords={"lattice": lattice_names, "kernel": kernel_names,
+                            "h": np.asarray(h_values, dtype=float),
+                            "a_grad": np.asarray(a_grads, dtype=float)})
+    io.describe(ds, SURFACE_ATTRIBUTES)
+    ds.attrs.update(thickness_in_h=float(slabs.thickness), force_tolerance=float(slabs.ftol),
+                    starts=int(slabs.starts), displacement_rms=float(slabs.displacement_rms))
+    return ds
+
+
+def surface_energy(lattice, kernel, h, a_grad, cells, *, gap=None, mass=1.0, ftol=1e-9,
+                   starts=0, displacement_rms=0.05):
+    """(γ, spread, residual force) of the slab of `cells`, γ per unit length of one surface.
+
+    The slab is relaxed from the perfect lattice and from `starts` copies displaced at random
+    (seeds 1 … starts, rms `displacement_rms`), which break the symmetry that keeps a
+    minimiser from the perfect start on a saddle; γ is the lowest, spread the highest minus
+    the lowest (the surface's local minima), the force that of the lowest.
+    """
+    potential = bulk_potential(lattice, kernel, h, a_grad, mass)
+    pos, box = slab(lattice, cells, 2.0 * h if gap is None else gap)
+    masses = np.full(len(pos), mass)
+    e_bulk = energy_per_particle(lattice, potential, mass)
+    found = []
+    for seed in range(starts + 1):
+        start = pos if seed == 0 else pos + system.random_displacements(len(pos),
+                                                                         displacement_rms, seed)
+        _, energy, fmax = relax(start, box, masses, potential, ftol)
+        found.append(((energy - len(pos) * e_bulk) / (2.0 * box[0]), fmax))
+    gammas = [g for g, _ in found]
+    best = int(np.argmin(gammas))
+    return gammas[best], max(gammas) - gammas[best], found[best][1]
+
+
+def patch(lattice, cells, margin):
+    """(positions, box) of `cells` of a lattice centred in a periodic box `margin` wider and
+    taller than the patch (margin ≥ 2h: no particle sees the image of the far side)."""
+    pos, size = lattices.positions(lattice, *cells)
+    box = np.asarray(size, dtype=np.float64) + margin
+    return pos + 0.5 * margin, box
+
+
+def disc(lattice, radius, margin):
+    """(positions, box) of the lattice sites within `radius` of a site, centred in a periodic
+    square box of side 2 radius + margin."""
+    side = 2.0 * radius + margin
+    cells = [int(np.ceil(side / c)) for c in lattices.lattice(lattice).cell]
+    pos, size = lattices.positions(lattice, *cells)
+    centre = pos[np.argmin(np.hypot(*(pos - 0.5 * np.asarray(size)).T))]
+    keep = np.hypot(*(pos - centre).T) <= radius
+    box = np.array([side, side])
+    return pos[keep] - centre + 0.5 * box, box
+
+
+def shape_measures(positions, nn_distance):
+    """dict of the shape of a particle cloud (unwrapped, one image):
+
+    isoperimetric  P²/(4π A) of its convex hull: 1 for a disc, 4/π for a square;
+    filling        N/(n A'), A' = A + P b/2 + π b²/4 the hull grown by half a bond b, n = 1
+                   the bulk number density: 1 for a compact patch, below 1 with voids or
+                   strings;
+    aspect         √(λ_max/λ_min) of the second-moment tensor: 1 when not elongated;
+    clusters       pieces connected by bonds shorter than 1.5 × the nearest-neighbour distance.
+    """
+    hull = ConvexHull(positions)  # in 2D: area is the perimeter, volume the area
+    centred = positions - positions.mean(axis=0)
+    moments = np.linalg.eigvalsh(centred.T @ centred / len(positions))
+    return {"isoperimetric": hull.area**2 / (4.0 * np.pi * hull.volume),
+            "filling": len(positions) / (hull.volume + 0.5 * nn_distance * hull.area
+                                         + 0.25 * np.pi * nn_distance**2),
+            "aspect": float(np.sqrt(moments[1] / moments[0])),
+            "clusters": clusters(positions, 1.5 * nn_distance)}
+
+
+def clusters(positions, cutoff):
+    """Number of connected pieces of the graph of pairs closer than `cutoff`."""
+    span = np.ptp(positions, axis=0) + 2.0 * cutoff + 1.0  # a box with no periodic images
+    ii, jj = neighbours.pair_list(positions - positions.min(axis=0) + cutoff, span, cutoff)
+    graph = coo_matrix((np.ones(ii.size), (ii, jj)), shape=(len(positions),) * 2)
+    return int(connected_components(graph, directed=False)[0])
+
+
+def thermal_velocities(positions, masses, kinetic_energy, seed):
+    """Gaussian velocities with no net momentum or angular momentum about the centre of mass,
+    scaled to the given kinetic energy per particle."""
+    vel = system.random_displacements(len(positions), 1.0, seed)
+    r = positions - np.average(positions, axis=0, weights=masses)
+    spin = (np.sum(masses * (r[:, 0] * vel[:, 1] - r[:, 1] * vel[:, 0]))
+            / np.sum(masses[:, None] * r**2))  # ω = L / I
+    vel -= spin * np.stack([-r[:, 1], r[:, 0]], axis=1)
+    vel -= np.average(vel, axis=0, weights=masses)
+    return vel * np.sqrt(kinetic_energy * len(vel) / (0.5 * np.sum(masses[:, None] * vel**2)))
+
+
+def drop_run(drops, potential, *, integrator="rk4", mass=1.0, progress=None):
+    """Trajectory of the square patch of a `Drops` setting under `potential`: relaxed
+    (L-BFGS), given random velocities of the setting's kinetic energy per particle, then run
+    with its friction ζ; `info` holds the relaxed energy.  Friction only lowers the energy,
+    so the blow-up limit is left wide: the run stops at a non-finite energy."""
+    pos, box = patch(drops.lattice, drops.cells, drops.margin)
+    masses = np.full(len(pos), mass)
+    relaxed, energy, fmax = relax(pos, box, masses, potential)
+    start = system.ParticleSystem(relaxed, thermal_velocities(relaxed, masses,
+                                                              drops.kinetic_energy, drops.seed),
+                                  masses, box)
+    traj = dynamics.simulate(start, potential, integrator, drops.dt, drops.steps, drops.stride,
+                             blowup=1e6, progress=progress, friction=drops.friction)
+    traj.info.update(relaxed_energy=energy, relaxed_fmax=fmax)
+    return traj
+
+
+def density_slope(lattice, kernel, h, mass=1.0):
+    """dρ/da of the perfect lattice under uniform scaling (a the area per particle, 1 here):
+    ρ(s) = Σ_j m w(s r_j), a = s², so dρ/da = ½ Σ_j m w'(r_j) r_j = ½ (S_xx + S_yy) at s = 1,
+    the strain sums of `lattice_sums.site_sums`."""
+    sums = lattice_sums.site_sums(lattice, kernel, h, mass)
+    return float(0.5 * np.mean(sums["sxx"] + sums["syy"]))
+
+
+def bulk_pressure(rho, potential, slope):
+    """Pressure of the bulk at site density ρ to first order: p = −de/da = −a_ρ (ρ − ρ0) dρ/da
+    (a homogeneous bulk has ∇ρ = 0, so only Φ_ρ contributes)."""
+    return -potential.coefficients.rho * (rho - potential.rho0) * slope
+
+
+def laplace_pressure(lattice, radius, margin, potential, slope, mass=1.0):
+    """(R, Δp) of a relaxed disc of sites within `radius`: R = √(N/(π n)) and the bulk
+    pressure (`bulk_pressure`, slope = `density_slope`) at the mean site density of the
+    particles within R/2 of its centre."""
+    pos, box = disc(lattice, radius, margin)
+    masses = np.full(len(pos), mass)
+    relaxed, _, _ = relax(pos, box, masses, potential)
+    rho = dynamics.site_density(relaxed, box, masses, potential.kernel, potential.h)
+    r_drop = np.sqrt(len(pos) / np.pi)
+    inner = np.hypot(*(relaxed - relaxed.mean(axis=0)).T) < 0.5 * r_drop
+    return r_drop, bulk_pressure(float(rho[inner].mean()), potential, slope)
+
+
+def drops_study(drops, laplace, slabs, *, mass=1.0, progress=None):
+    """Dataset of the drop runs over a_grad (shape measures against time, positions) and of
+    the Laplace discs over radius (pressure jump against γ/R).
+
+    drops, laplace, slabs: the `Drops`, `Laplace` and `Slabs` settings (the slabs' thickness,
+    ftol, starts and displacements give each scene's γ).
+    progress(name) → a progress callback of `dynamics.simulate` for the run `name`.
+    """
+    b = lattices.lattice(drops.lattice).nearest_neighbour_distance
+    runs = []
+    for a in drops.a_grad:
+        potential = bulk_potential(drops.lattice, drops.kernel, drops.h, a, mass)
+        runs.append(drop_run(drops, potential, mass=mass,
+                             progress=None if progress is None else progress(f"a_grad={a:g}")))
+    n = runs[0].positions.shape[1]
+    shapes = np.array([[[shape_measures(p, b)[k] for k in SHAPES] for p in t.positions]
+                       for t in runs])  # (a_grad, time, measure)
+    ds = xr.Dataset(
+        {"positions": (("a_grad", "time", "particle", "xy"),
+                       np.array([t.positions for t in runs])),
+         **{k: (("a_grad", "time"), shapes[..., m]) for m, k in enumerate(SHAPES)},
+         "kinetic_energy": (("a_grad", "time"), np.array([t.kinetic_energy for t in runs]) / n),
+         "potential_energy": (("a_grad", "time"),
+                              np.array([t.potential_energy.sum(axis=1) for t in runs]) / n),
+         "drop_surface_energy": ("a_grad", [slab_surface_energy(drops.lattice, drops.kernel,
+                                                                 drops.h, a, slabs=slabs,
+                                                                 mass=mass)
+                                            for a in drops.a_grad]),
+         **_laplace_discs(laplace, slabs, mass)},
+        coords={"a_grad": np.asarray(drops.a_grad, dtype=float), "time": runs[0].times,
+                "xy": ["x", "y"]})
+    io.describe(ds, DROP_ATTRIBUTES)
+    ds.attrs.update(nn_distance=float(b), n_particles=int(n))
+    return ds
+
+
+def slab_surface_energy(lattice, kernel, h, a_grad, *, slabs, mass=1.0):
+    """γ (`surface_energy`) of the slab of a lattice, kernel, h and a_grad, relaxed as a
+    `Slabs` setting says (thickness, ftol, starts, displacements)."""
+    cells = slab_cells(lattice, h, slabs.thickness)
+    return surface_energy(lattice, kernel, h, a_grad, cells, mass=mass, ftol=slabs.ftol,
+                          starts=slabs.starts, displacement_rms=slabs.displacement_rms)[0]
+
+
+def _laplace_discs(laplace, slabs, mass):
+    potential = bulk_potential(laplace.lattice, laplace.kernel, laplace.h, laplace.a_grad,
+                               mass)
+    gamma = slab_surface_energy(laplace.lattice, laplace.kernel, laplace.h, laplace.a_grad,
+                                slabs=slabs, mass=mass)
+    slope = density_slope(laplace.lattice, laplace.kernel, laplace.h, mass)
+    r, dp = np.array([laplace_pressure(laplace.lattice, radius, laplace.margin, potential,
+                                       slope, mass)
+                      for radius in laplace.radii]).T
+    return {"radius": ("disc", r), "pressure_jump": ("disc", dp),
+            "laplace_pressure": ("disc", gamma / r), "laplace_surface_energy": ((), gamma)}

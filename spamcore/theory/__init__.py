@@ -1,0 +1,2 @@
+"""Theory without simulation: lattice sums, lattice dynamics and elastic constants of the
+perfect lattices."""

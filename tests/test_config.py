@@ -1,0 +1,151 @@
+"""The config as typed objects, and every refusal, in-process (spamcore.config)."""
+
+import copy
+import dataclasses
+
+import numpy as np
+import pytest
+from conftest import ROOT, TINY_CONFIG
+
+from spamcore import config
+from spamcore.core.potentials import Coefficients
+
+SCHEMA = config.read_yaml(ROOT / "config/schema.yaml")
+
+
+def _study(raw):
+    return config.study(raw, SCHEMA)
+
+
+def _with(keys, value):
+    raw = copy.deepcopy(TINY_CONFIG)
+    node = raw
+    for k in keys[:-1]:
+        node = node[k]
+    node[keys[-1]] = value
+    return raw
+
+
+def test_the_tiny_config_builds_frozen_typed_objects():
+    study = _study(TINY_CONFIG)
+    scene = study.scenes["fig4"]
+    assert isinstance(scene, config.Scene) and scene.cells == (4, 3)
+    assert scene.coefficients == Coefficients(1.0, 0.0, 0.0)  # curv: the schema's default 0
+    assert scene.rho0 is None and scene.duration == pytest.approx(20.0)
+    assert isinstance(study.lattice_sums.h, config.Grid)
+    np.testing.assert_array_equal(study.lattice_sums.h.values, np.linspace(2.0, 5.0, 31))
+    assert study.melting.thresholds == (0.1, 0.5, 1.0)
+    assert study.replica("fig5", (8, 6), 3) == study.scenes["fig5"].with_(cells=(8, 6), seed=3)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        scene.h = 4.0
+
+
+def test_the_default_config_is_accepted():
+    study = _study(config.read_yaml(ROOT / "config/config.yaml"))
+    assert study.free_surfaces.drops.a_grad == (0.0, 0.3, 1.0)
+    assert study.stability_map.md.scene.kernel == "smooth"
+
+
+def test_sections_left_out_are_none_and_defaults_are_filled():
+    scenes = {name: TINY_CONFIG["scenes"][name] for name in ("fig4", "fig5", "fig5_long")}
+    raw = {"scenes": copy.deepcopy(scenes)}
+    study = _study(raw)
+    assert study.energy_conservation is None and study.free_surfaces is None
+    assert study.lattice_sums.h.count == 301 and study.lattice_dynamics.kernel == "lucy"
+    assert study.melting.replicas.scenes == ("fig4", "fig5", "fig5_long")
+    assert raw == {"scenes": scenes}  # the input is not changed
+
+
+def test_allowed_names_come_from_the_registries():
+    schema = config.with_registries(SCHEMA)
+    assert schema["$defs"]["kernel"]["enum"] == ["lucy", "smooth"]
+    assert schema["$defs"]["stable_integrator"]["enum"] == ["rk4", "verlet"]
+    assert schema["$defs"]["potential"]["enum"] == ["rho", "rho_grad", "rho_curv",
+                                                    "rho_grad_curv"]
+
+
+BAD_CONFIGS = {
+    "unknown lattice": (("lattice_sums", "lattices"), ["square", "kagome"],
+                        "lattice_sums.lattices.1"),
+    "unknown kernel": (("lattice_sums", "kernels"), ["gauss"], "lattice_sums.kernels.0"),
+    "h <= 0": (("lattice_sums", "h", "min"), 0.0, "lattice_sums.h.min"),
+    "h not a number": (("lattice_sums", "h", "max"), "five", "lattice_sums.h.max"),
+    "empty grid": (("lattice_sums", "h", "count"), 0, "lattice_sums.h.count"),
+    "no lattices": (("lattice_sums", "lattices"), [], "lattice_sums.lattices"),
+    "reversed grid": (("lattice_sums", "h", "min"), 6.0, "lattice_sums.h"),
+    "misspelled key": (("lattice_sums", "hh"), 3, "lattice_sums"),
+    "box shorter than 2h": (("scenes", "fig4", "cells"), [3, 3], "scenes.fig4.cells"),
+    "dt <= 0": (("scenes", "fig4", "dt"), 0.0, "scenes.fig4.dt"),
+    "negative steps": (("scenes", "fig5", "steps"), -10, "scenes.fig5.steps"),
+    "stride larger than the run": (("scenes", "fig4", "stride"), 500, "scenes.fig4.stride"),
+    "unknown integrator": (("scenes", "fig4", "integrator"), "euler",
+                           "scenes.fig4.integrator"),
+    "unknown potential term": (("scenes", "fig4", "coefficients", "curvature"), 1.0,
+                               "scenes.fig4.coefficients"),
+    "seed not an integer": (("scenes", "fig4", "seed"), 1.5, "scenes.fig4.seed"),
+    "scene name with a path separator": (("scenes", "../evil"), TINY_CONFIG["scenes"]["fig4"],
+                                         "scenes"),
+    "replica of an unknown scene": (("melting", "replicas", "scenes"), ["fig9"],
+                                    "melting.replicas.scenes"),
+    "replica box shorter than 2h": (("melting", "replicas", "cells"), [[2, 2]],
+                                    "melting.replicas.cells"),
+    "dt not dividing the frame time": (("accuracy_vs_cost", "dts"), [0.3, 0.1],
+                                       "accuracy_vs_cost.dts"),
+    "accuracy sweep of an unknown scene": (("accuracy_vs_cost", "scenes"), ["fig6"],
+                                           "accuracy_vs_cost.scenes"),
+    "horizon beyond the run": (("accuracy_vs_cost", "horizon"), 40.0,
+                               "accuracy_vs_cost.horizon"),
+    "stability search of an unstable integrator": (("timestep_stability", "integrators"),
+                                                   ["rk2"], "timestep_stability.integrators.0"),
+    "stability search from a stressed start": (("timestep_stability", "scene", "rho0"), 1.1,
+                                               "timestep_stability.scene.rho0"),
+    "unknown potential label": (("timestep_stability", "potentials"), ["grad"],
+                                "timestep_stability.potentials.0"),
+    "cost box shorter than 2h": (("lattice_sum_convergence", "cost_h"), [2.0, 9.0],
+                                 "lattice_sum_convergence.cost_cells"),
+    "map cell shorter than 2h": (("stability_map", "cells", "odd", "hexagonal"), [2, 2],
+                                 "stability_map.cells.odd.hexagonal"),
+    "drop margin below 2h": (("free_surfaces", "drops", "margin"), 5.0,
+                             "free_surfaces.drops.margin"),
+    "negative friction": (("free_surfaces", "drops", "friction"), -0.1,
+                          "free_surfaces.drops.friction"),
+    "drop stride not dividing the run": (("free_surfaces", "drops", "stride"), 300,
+                                         "free_surfaces.drops.stride"),
+    "one Laplace disc": (("free_surfaces", "laplace", "radii"), [8.0],
+                         "free_surfaces.laplace.radii"),
+    "Laplace margin below 2h": (("free_surfaces", "laplace", "margin"), 1.0,
+                                "free_surfaces.laplace.margin"),
+    "drops without the a_grad = 0 reference": (("free_surfaces", "drops", "a_grad"), [1.0],
+                                               "free_surfaces.drops.a_grad"),
+    "slabs without a gradient term": (("free_surfaces", "surface_tension", "a_grad"), [0.0],
+                                      "free_surfaces.surface_tension.a_grad"),
+}
+
+
+@pytest.mark.parametrize("case", list(BAD_CONFIGS))
+def test_a_bad_config_is_refused_naming_the_key(case):
+    keys, value, named = BAD_CONFIGS[case]
+    with pytest.raises(config.ConfigError) as err:
+        _study(_with(keys, value))
+    message = str(err.value)
+    assert message.startswith(f"config error at '{named}': ")
+    assert "\n" not in message
+
+
+def test_the_refusal_says_what_is_allowed():
+    with pytest.raises(config.ConfigError, match=r"'gauss' is not one of \['lucy', 'smooth'\]"):
+        _study(_with(("lattice_sums", "kernels"), ["gauss"]))
+    with pytest.raises(config.ConfigError, match="use at least 4 x 3 cells"):
+        _study(_with(("scenes", "fig4", "cells"), [3, 3]))
+    with pytest.raises(config.ConfigError, match="allowed: kernels, lattices, h, mass"):
+        _study(_with(("lattice_sums", "hh"), 3))
+
+
+def test_yaml_errors_and_missing_files_name_the_file(tmp_path):
+    path = tmp_path / "config.yaml"
+    path.write_text("lattice_sums:\n  kernels: [lucy, smooth\n  mass: 1\n")
+    with pytest.raises(config.ConfigError, match=r"config.yaml' line 3, column \d+: not valid "
+                                                 "YAML"):
+        config.read_yaml(path)
+    with pytest.raises(config.ConfigError, match="no such file"):
+        config.read_yaml(tmp_path / "missing.yaml")

@@ -1,0 +1,117 @@
+"""The architecture, checked on the source: layers import only downwards, no module uses
+another's private names, spamcore imports sit at the top of a module (so that the workflow's
+code inputs, read from the imports, are complete), scripts never import scripts, and
+signatures stay short."""
+
+import ast
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+PACKAGE = ROOT / "spamcore"
+LAYERS = ["base", "core", "theory", "config", "studies", "claims", "report"]  # lowest first
+MAX_POSITIONAL = 6
+
+
+def _layer(module):
+    """The layer of a dotted spamcore module name."""
+    parts = module.split(".")
+    if len(parts) == 1 or parts[1] in ("io", "provenance", "sources", "jobs"):
+        return "base"
+    return parts[1]
+
+
+def _module(path):
+    relative = path.relative_to(ROOT).with_suffix("")
+    parts = relative.parts[:-1] if relative.name == "__init__" else relative.parts
+    return ".".join(parts)
+
+
+MODULES = {_module(p): p for p in sorted(PACKAGE.rglob("*.py"))}
+
+
+def _imports(tree, module):
+    """(dotted name imported, names taken from it, node) of every spamcore import."""
+    package = module if MODULES[module].name == "__init__.py" else module.rsplit(".", 1)[0]
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            if node.level:
+                base = ".".join([*package.split(".")[:len(package.split(".")) - node.level + 1],
+                                 *([base] if base else [])])
+            if base.split(".")[0] == "spamcore":
+                yield base, [a.name for a in node.names], node
+        elif isinstance(node, ast.Import):
+            for alias in node.names:
+                if alias.name.split(".")[0] == "spamcore":
+                    yield alias.name, [], node
+
+
+def test_every_module_is_in_a_layer():
+    assert {_layer(m) for m in MODULES} == set(LAYERS)
+
+
+@pytest.mark.parametrize("module", list(MODULES))
+def test_a_module_imports_only_its_own_layer_and_lower_ones(module):
+    tree = ast.parse(MODULES[module].read_text())
+    own = LAYERS.index(_layer(module))
+    for base, names, node in _imports(tree, module):
+        for target in [base, *(f"{base}.{n}" for n in names if f"{base}.{n}" in MODULES)]:
+            assert LAYERS.index(_layer(target)) <= own, (module, target, node.lineno)
+
+
+@pytest.mark.parametrize("module", list(MODULES))
+def test_no_private_names_of_other_modules_and_imports_at_the_top(module):
+    tree = ast.parse(MODULES[module].read_text())
+    top = {id(n) for n in tree.body}
+    imported_modules = set()
+    for _, names, node in _imports(tree, module):
+        assert id(node) in top, (module, node.lineno, "import inside a function")
+        assert not [n for n in names if n.startswith("_") and not n.startswith("__")], (
+            module, node.lineno)
+        imported_modules |= {a.asname or a.name.split(".")[-1] for a in node.names}
+    for node in ast.walk(tree):
+        if (isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name)
+                and node.value.id in imported_modules and node.attr.startswith("_")
+                and not node.attr.startswith("__")):
+            pytest.fail(f"{module}:{node.lineno} uses {node.value.id}.{node.attr}")
+
+
+def test_package_inits_import_nothing_of_their_own():
+    """Importing one module must not load its siblings (their edits would rerun it)."""
+    for module, path in MODULES.items():
+        if path.name == "__init__.py" and module != "spamcore":
+            assert not list(_imports(ast.parse(path.read_text()), module)), module
+
+
+def test_scripts_never_import_scripts():
+    scripts = sorted((ROOT / "workflow/scripts").glob("*.py"))
+    names = {p.stem for p in scripts}
+    for path in scripts:
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.Import):
+                assert not {a.name.split(".")[0] for a in node.names} & names, path.name
+            if isinstance(node, ast.ImportFrom):
+                assert (node.module or "").split(".")[0] not in names and not node.level, \
+                    path.name
+
+
+def _numba_kernel(node):
+    return any("njit" in ast.unparse(d) or "vectorize" in ast.unparse(d)
+               for d in node.decorator_list)
+
+
+def test_no_function_takes_more_than_six_positional_parameters_outside_numba_kernels():
+    files = [*PACKAGE.rglob("*.py"), *(ROOT / "workflow/scripts").glob("*.py"),
+             *(ROOT / "benchmarks").glob("*.py")]
+    long = []
+    for path in files:
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef) and not _numba_kernel(
+                    node):
+                positional = [a.arg for a in node.args.posonlyargs + node.args.args
+                              if a.arg not in ("self", "cls")]
+                if len(positional) > MAX_POSITIONAL:
+                    long.append(f"{path.relative_to(ROOT)}:{node.lineno} {node.name}")
+    assert not long, long
