@@ -37,3 +37,13 @@ def test_the_snakefile_asks_for_a_snakemake_version():
     wanted = re.search(r'min_version\("([\d.]+)"\)', text).group(1)
     locked = _pins(ROOT / "requirements.lock")["snakemake"]
     assert tuple(map(int, locked.split(".")[:2])) >= tuple(map(int, wanted.split(".")[:2]))
+
+
+def test_ci_runs_the_readmes_test_command_and_both_install_from_the_lock():
+    readme = (ROOT / "README.md").read_text()
+    commands = re.findall(r"```bash\n(.+?)\n```", readme)
+    figures = next(c for c in commands if c.endswith("snakemake --cores 2"))
+    tests = next(c for c in commands if c.endswith("pytest"))
+    assert (ROOT / ".ci/run").read_text().strip().splitlines()[-1] == tests
+    for command in (figures, tests):
+        assert "pip install -r requirements.lock && .venv/bin/pip install --no-deps -e ." in command

@@ -85,11 +85,18 @@ def einstein_periods_claim(ds):
                  tolerance="±10 %", passed=abs(periods / 80 - 1) <= 0.10)
 
 
+def _run(data, scene, paper):
+    """The run a claim checks, in words: its steps and integrator, beside the paper's."""
+    ds = data.get(f"md/{scene}")
+    run = "the run" if ds is None else f"{ds.attrs['steps']} {ds.attrs['integrator']} steps"
+    return f"within {run} (the paper's {paper})"
+
+
 def fig4_trajectories(data, threshold):
-    """Fig. 4: without Φ_∇ρ the honeycomb melts within 40,000 steps."""
+    """Fig. 4: without Φ_∇ρ the honeycomb melts within the paper's 40,000 steps."""
     claims = [_melts_within(data.get("melting_times"), "fig4", threshold, id="melts_within_run",
                             claim="Without the density-gradient potential the hexagonal "
-                                  "lattice melts within the 40,000 RK4 steps",
+                                  "lattice melts " + _run(data, "fig4", "40,000 RK4 steps"),
                             should_melt=True)]
     if "md/fig4" in data:
         claims.append(einstein_periods_claim(data["md/fig4"]))
@@ -117,8 +124,8 @@ def fig5_trajectories(data, threshold):
     melting = data.get("melting_times")
     return [_melts_within(melting, "fig5", threshold, id="stable_within_run",
                           claim="With the density-gradient potential the hexagonal lattice "
-                                "does not melt within the 40,000 RK4 steps (enhanced "
-                                "stability)", should_melt=False),
+                                "does not melt " + _run(data, "fig5", "40,000 RK4 steps")
+                                + ": enhanced stability", should_melt=False),
             _later_than_fig4(melting, threshold)]
 
 
@@ -127,7 +134,9 @@ def fig5_long_trajectories(data, threshold):
     return [_melts_within(data.get("melting_times"), "fig5_long", threshold,
                           id="melts_within_run",
                           claim="Extended to half a million RK4 steps, the gradient-stabilised "
-                                "lattice melts (the instability is seen)", should_melt=True)]
+                                "lattice melts (the instability is seen): it melts "
+                                + _run(data, "fig5_long", "500,000 RK4 steps"),
+                          should_melt=True)]
 
 
 def error_until(ds, t):

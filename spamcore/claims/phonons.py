@@ -75,7 +75,7 @@ def curvature_vanishes_on_lattices(kernel, h):
 
 
 def stabilises(ld, el, lattice, potential, *, id, claim):
-    """Stable by lattice dynamics (only the 2 translations are zero modes, both cells, every
+    """Stable by lattice dynamics (only the 2 translations are zero modes, every cell, every
     h) and by elastic theory (relaxed C44 > 0 at every h)."""
     z = ld.zero_modes.sel(lattice=lattice, potential=potential)
     extra = z.values > 2
@@ -94,7 +94,7 @@ def stabilises(ld, el, lattice, potential, *, id, claim):
                                                       for a, b in intervals(h, soft)),
     }
     return Claim(id=id, claim=claim, expected="stable: no zero modes beyond translations, C44 > 0",
-                 measured=measured, tolerance="both cells, every h of the grid",
+                 measured=measured, tolerance="every cell, every h of the grid",
                  passed=not extra.any() and not soft.any())
 
 

@@ -97,7 +97,7 @@ def simulate(system, potential, integrator, dt, steps, stride, *, skin=None, blo
     run (see `progress_chunk`; frames: list of (step, positions, velocities, kinetic,
     potential energies), ending with the current state); when it returns True the run stops
     there with status "stopped early", the current state its last frame.  friction ζ ≥ 0
-    damps the velocities by e^{−ζ dt} every step (see `spamcore.integrators`).
+    damps the velocities by e^{−ζ dt} every step (see `spamcore.core.integrators`).
     """
     if dt <= 0 or steps < 0 or stride < 1 or (steps and steps % stride) or friction < 0:
         raise ValueError(f"need dt > 0, steps ≥ 0, a stride ≥ 1 dividing steps and friction "

@@ -15,6 +15,8 @@ from spamcore import io
 from spamcore.core import dynamics, kernels, lattices, neighbours, potentials, system
 from spamcore.studies import timing
 
+COST_DISPLACEMENTS = 0.02  # rms displacements of the timed lattice: the paper's start
+
 
 def neighbours_in_range(lattice, h):
     """n(h): sites j ≠ i within r < h of a site (all sites of these lattices are alike)."""
@@ -25,7 +27,7 @@ def neighbours_in_range(lattice, h):
 
 def force_cost(lattice, cells, kernel, h, coefficients, min_seconds=0.5):
     """Best wall-clock µs per particle of one force evaluation on a perturbed lattice."""
-    start = system.perturbed_lattice(lattice, cells, 0.02, 1)
+    start = system.perturbed_lattice(lattice, cells, COST_DISPLACEMENTS, 1)
     rho0 = dynamics.stress_free_rho0(start, kernel, h)
     ii, jj = neighbours.pair_list(start.positions, start.box, float(h))
     force = np.empty_like(start.positions)

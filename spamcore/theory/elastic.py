@@ -2,7 +2,7 @@
 
 Under a homogeneous strain ε = (ε_xx, ε_yy, ε_xy) (ε_xy the engineering shear, the paper's),
 x_ij → x_ij + ε·x_ij with ∂x/∂ε_xx = (x, 0), ∂x/∂ε_yy = (0, y), ∂x/∂ε_xy = (y/2, x/2), so the
-residuals ξ (see `spamcore.lattice_dynamics`) change by E ε, E_i = Σ_j β(x_ij) ∂x_ij/∂ε.
+residuals ξ (see `spamcore.theory.lattice_dynamics`) change by E ε, E_i = Σ_j β(x_ij) ∂x_ij/∂ε.
 The internal coordinates u relax: minimising ½|E ε + J u|² over u gives
 
     C V = Eᵀ (1 − J J⁺) E   (relaxed),      C V = Eᵀ E   (unrelaxed, the paper's sums),

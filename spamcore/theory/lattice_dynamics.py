@@ -1,7 +1,7 @@
 """Lattice dynamics of the perfect lattices: exact Hessian, dynamical matrix, phonons.
 
 Φ = ½ Σ_i |ξ_i|² with the residuals ξ_i = (√a_ρ (ρ_i − ρ0), √a_∇ ∇ρ_i, √a_c A_i, √a_c B_i)
-(A = ρ_xx − ρ_yy, B = 2ρ_xy, see `spamcore.potentials`).  On the perfect lattice every
+(A = ρ_xx − ρ_yy, B = 2ρ_xy, see `spamcore.core.potentials`).  On the perfect lattice every
 residual vanishes, so the Hessian is exactly JᵀJ, J = ∂ξ/∂r: no second derivatives of the
 residuals survive.  Per pair, with x = r_i − r_j, the derivative of i's residual terms with
 respect to x is the 5 × 2 block
