@@ -61,9 +61,10 @@ def integrator(name):
 def _needs_rebuild(pos, vel, ref, box, dt, skin):
     """True when a particle may have left the skin: 2 (max |q − q_ref| + 2 dt max|v|) > skin."""
     dmax2, vmax2 = 0.0, 0.0
+    lx, ly = box[0], box[1]
     for k in range(pos.shape[0]):
-        dx = minimum_image(pos[k, 0] - ref[k, 0], box[0])
-        dy = minimum_image(pos[k, 1] - ref[k, 1], box[1])
+        dx = minimum_image(pos[k, 0] - ref[k, 0], lx)
+        dy = minimum_image(pos[k, 1] - ref[k, 1], ly)
         dmax2 = max(dmax2, dx * dx + dy * dy)
         vmax2 = max(vmax2, vel[k, 0] ** 2 + vel[k, 1] ** 2)
     return 2.0 * (np.sqrt(dmax2) + 2.0 * dt * np.sqrt(vmax2)) > skin

@@ -80,10 +80,11 @@ def _pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_grad, with_curv):
     grad = np.zeros((n, 2))
     curv = np.zeros((n, 2))  # A = ρ_xx − ρ_yy, B = 2 ρ_xy
     h2 = h * h
+    lx, ly = box[0], box[1]
     for p in range(ii.size):
         i, j = ii[p], jj[p]
-        x = minimum_image(pos[i, 0] - pos[j, 0], box[0])
-        y = minimum_image(pos[i, 1] - pos[j, 1], box[1])
+        x = minimum_image(pos[i, 0] - pos[j, 0], lx)
+        y = minimum_image(pos[i, 1] - pos[j, 1], ly)
         r2 = x * x + y * y
         if r2 >= h2:  # in the pair list's skin, out of range
             geo[2, p] = 0.0

@@ -1,14 +1,15 @@
 """The one style of every figure: matplotlib settings, panel layouts, and the labels and
-colours of lattices, weight functions, integrators, potentials and verdicts (the first three
-read from the core's registries)."""
+colours of lattices, weight functions and potentials (the first two read from the core's
+registries).  Only what every figure uses: a figure's own colours (the stability map's
+verdicts, the integrators of Figs 10–11) sit in its plot module, so that its edits redraw
+that figure alone."""
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from spamcore.core import integrators, kernels, lattices  # noqa: E402
-from spamcore.studies.stability import NO_VERDICT, NOT_RUN, SOFT, STABLE, UNSTABLE  # noqa: E402
+from spamcore.core import kernels, lattices  # noqa: E402
 
 STYLE = {
     "figure.figsize": (7.0, 3.2),
@@ -27,8 +28,6 @@ POTENTIAL_LABEL = {
     "rho_curv": r"$\Phi_\rho + \Phi_{\nabla\nabla\rho}$",
     "rho_grad_curv": r"$\Phi_\rho + \Phi_{\nabla\rho} + \Phi_{\nabla\nabla\rho}$",
 }
-VERDICT_COLOURS = {NOT_RUN: "white", NO_VERDICT: "0.6", UNSTABLE: "tab:red", SOFT: "orange",
-                   STABLE: "tab:green"}
 
 
 def subplots(nrows=1, ncols=1, height=3.2, **kwargs):
@@ -56,12 +55,6 @@ def kernel_title(name):
 
 def kernel_colour(name):
     return kernels.kernel(str(name)).colour
-
-
-def integrator_style(name):
-    """(colour, marker) of an integrator's points."""
-    integ = integrators.integrator(str(name))
-    return integ.colour, integ.marker
 
 
 def kernel_panels(ds, nrows=1, height=3.2):

@@ -45,10 +45,11 @@ def _site_sums(pos, box, ii, jj, mass, kid, h):
     sxx = np.zeros(n)
     syy = np.zeros(n)
     sxy = np.zeros(n)
+    lx, ly = box[0], box[1]
     for p in range(ii.size):
         i, j = ii[p], jj[p]
-        x = neighbours.minimum_image(pos[i, 0] - pos[j, 0], box[0])
-        y = neighbours.minimum_image(pos[i, 1] - pos[j, 1], box[1])
+        x = neighbours.minimum_image(pos[i, 0] - pos[j, 0], lx)
+        y = neighbours.minimum_image(pos[i, 1] - pos[j, 1], ly)
         r = np.sqrt(x * x + y * y)
         w, w1, _, _ = kernels.derivatives(kid, r, h)
         f = mass * w1 / r

@@ -5,15 +5,25 @@ from matplotlib.colors import BoundaryNorm, ListedColormap
 from matplotlib.patches import Patch
 
 from spamcore.report import style
-from spamcore.studies.stability import VERDICT_LABELS
+from spamcore.studies.stability import (
+    NO_VERDICT,
+    NOT_RUN,
+    SOFT,
+    STABLE,
+    UNSTABLE,
+    VERDICT_LABELS,
+)
+
+VERDICT_COLOURS = {NOT_RUN: "white", NO_VERDICT: "0.6", UNSTABLE: "tab:red", SOFT: "orange",
+                   STABLE: "tab:green"}
 
 
 def fig7_stability_map(data):
     """Verdicts side by side: lattice dynamics (each cell) and elastic theory over h, MD at
     one h — one row per lattice × potential × a_c."""
     ds = data["stability_map"]
-    codes = sorted(style.VERDICT_COLOURS)
-    cmap = ListedColormap([style.VERDICT_COLOURS[c] for c in codes])
+    codes = sorted(VERDICT_COLOURS)
+    cmap = ListedColormap([VERDICT_COLOURS[c] for c in codes])
     norm = BoundaryNorm(np.arange(codes[0] - 0.5, codes[-1] + 1.5), cmap.N)
     rows = [(lat, comb) for lat in ds.lattice.values for comb in ds.combination.values]
     blocks = [(f"lattice dynamics, {c} cell", ds.ld_verdict.sel(cell=c)) for c in
@@ -37,7 +47,7 @@ def fig7_stability_map(data):
     for ax in axes:
         for k in range(1, ds.sizes["lattice"]):
             ax.axhline(k * ds.sizes["combination"] - 0.5, color="k", linewidth=0.8)
-    fig.legend(handles=[Patch(color=style.VERDICT_COLOURS[c], label=VERDICT_LABELS[c])
+    fig.legend(handles=[Patch(color=VERDICT_COLOURS[c], label=VERDICT_LABELS[c])
                         for c in codes], loc="outside lower center", ncol=5, fontsize=7,
                frameon=False)
     return fig

@@ -3,8 +3,15 @@
 import numpy as np
 
 from spamcore.claims.timestep import LIMIT_TOLERANCE
+from spamcore.core import integrators
 from spamcore.report import style
 from spamcore.studies.timestep import PAPER_CHOICE, pareto_front
+
+
+def integrator_style(name):
+    """(colour, marker) of an integrator's points, from its registry entry."""
+    integ = integrators.integrator(str(name))
+    return integ.colour, integ.marker
 
 
 def _accuracy_panel(ax, ds, scene, var):
@@ -12,7 +19,7 @@ def _accuracy_panel(ax, ds, scene, var):
     at the top, the Pareto front and the paper's choice."""
     cost = ds.seconds_per_time_unit
     for integ in ds.integrator.values:
-        colour, marker = style.integrator_style(integ)
+        colour, marker = integrator_style(integ)
         ax.loglog(cost.sel(scene=scene, integrator=integ),
                   ds[var].sel(scene=scene, integrator=integ), marker=marker, color=colour,
                   markersize=4, label=str(integ))
@@ -69,7 +76,7 @@ def fig11_timestep_stability(data):
     offsets = np.linspace(-0.25, 0.25, ds.sizes["integrator"] * ds.sizes["kernel"])
     k = 0
     for integ in ds.integrator.values:
-        colour, marker = style.integrator_style(integ)
+        colour, marker = integrator_style(integ)
         for kernel in ds.kernel.values:
             sel = ds.sel(integrator=integ, kernel=kernel)
             points = dict(marker=marker, linestyle="none", markersize=5, color=colour,
