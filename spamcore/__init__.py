@@ -15,9 +15,9 @@ Layers, lowest first; a module imports only from its own layer and the ones belo
 Numba's cache (`cache=True`) is invalidated when the file of a cached function changes, but
 not when a function it calls from another module does: editing `core/kernels.py` would leave
 `core/potentials.py`'s compiled forces running the old weight function.  So the cache lives
-in a folder named by a hash of every source file of the package
-(`$SPAMCORE_NUMBA_CACHE`, default `~/.cache/spamcore/numba`, then the hash): an edit anywhere
-compiles afresh, and no compiled code outlives the source it came from.
+in a folder named by a hash of every source file of the package that uses numba
+(`$SPAMCORE_NUMBA_CACHE`, default `~/.cache/spamcore/numba`, then the hash): an edit of any
+of them compiles afresh, and no compiled code outlives the source it came from.
 """
 
 import os

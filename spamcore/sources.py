@@ -78,12 +78,15 @@ def package_files(package_dir):
 
 
 def source_hash(package_dir):
-    """Short sha256 of every source file of the package (paths and contents)."""
+    """Short sha256 of the package's source files that use numba (paths and contents): the
+    only files where compiled code, and every function it calls, can be defined."""
     digest = hashlib.sha256()
     root = Path(package_dir)
     for path in package_files(root):
-        digest.update(str(path.relative_to(root)).encode())
-        digest.update(path.read_bytes())
+        text = path.read_bytes()
+        if b"numba" in text:
+            digest.update(str(path.relative_to(root)).encode())
+            digest.update(text)
     return digest.hexdigest()[:16]
 
 

@@ -115,3 +115,20 @@ def test_no_function_takes_more_than_six_positional_parameters_outside_numba_ker
                 if len(positional) > MAX_POSITIONAL:
                     long.append(f"{path.relative_to(ROOT)}:{node.lineno} {node.name}")
     assert not long, long
+
+
+def test_the_numba_cache_is_keyed_by_every_module_that_uses_numba(tmp_path):
+    """Editing one of them changes the key; editing a module without numba does not."""
+    import shutil
+
+    from spamcore.sources import source_hash
+
+    package = tmp_path / "spamcore"
+    shutil.copytree(PACKAGE, package, ignore=shutil.ignore_patterns("__pycache__"))
+    key = source_hash(package)
+    (package / "report/style.py").write_text((package / "report/style.py").read_text() + "#")
+    assert source_hash(package) == key
+    for module in ("core/kernels.py", "core/potentials.py", "theory/lattice_sums.py"):
+        (package / module).write_text((package / module).read_text() + "\n# edited\n")
+        assert source_hash(package) != key, module
+        key = source_hash(package)

@@ -18,6 +18,18 @@ def report(tiny_run):
     return tiny_run / "results/report.html"
 
 
+def _shown(page, names):
+    """The figures among `names` that the page shows as rendered images."""
+    out = set()
+    for src, width in page.evaluate("[...document.querySelectorAll('img')].map("
+                                    "i => [i.src.slice(0, 200), i.naturalWidth])"):
+        name = next((f for f in names if f.endswith(".png")
+                     and f"filename={f.rsplit('/', 1)[-1]}" in src), None)
+        if name and width > 0:
+            out.add(name)
+    return out
+
+
 def _open(browser, report, errors):
     page = browser.new_page()
     page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
@@ -46,17 +58,19 @@ def test_every_figure_renders_in_chromium(report):
                 page = _open(browser, report, errors)
                 page.get_by_role("link", name=category, exact=True).click()
                 page.get_by_role("link", name=sub, exact=True).click()
-                rows = page.locator("tr")
-                for k in range(1, rows.count()):
+                rows = page.locator("tr:has(a[iconname=eye])")  # the results, one a row
+                assert rows.count() == len(items)
+                for k in range(rows.count()):
                     rows.nth(k).locator("a[iconname=eye]").click()
                     page.wait_for_timeout(150)
-                    for src, width in page.evaluate(
-                            "[...document.querySelectorAll('img')].map("
-                            "i => [i.src.slice(0, 200), i.naturalWidth])"):
-                        name = next((f for f in items if f.endswith(".png")
-                                     and f"filename={f.rsplit('/', 1)[-1]}" in src), None)
-                        if name and width > 0:
-                            shown.add(name)
+                    shown |= _shown(page, items)
+        # the landing page's outcome table links each figure: following one opens its page
+        page = _open(browser, report, errors)
+        page.get_by_role("link", name="fig1_density.png", exact=True).click()
+        page.wait_for_timeout(300)
+        text = page.locator("body").inner_text()
+        assert "results/figures/fig1_density.png" in text and "Fig. 1." in text
+        assert "claims pass (results/reports/fig1_density.json)" in text
         browser.close()
     assert shown == figures, sorted(figures - shown)
     assert errors == []

@@ -7,6 +7,7 @@ import re
 import signal
 import subprocess
 import sys
+import threading
 import time
 
 import pytest
@@ -225,21 +226,31 @@ def test_a_scene_that_blows_up_stops_with_its_step_and_writes_nothing(workdir):
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
 def test_an_interrupted_scene_leaves_no_output_and_is_redone(workdir, sig):
     """Ctrl-C (SIGINT to the process group) or SIGTERM mid-scene: no output, no temporary
-    file; the next run redoes exactly that job."""
+    file; the next run redoes exactly that job.  (The scene lasts about a minute; it is
+    stopped at its first progress line, a tenth of the way.)"""
     config = copy.deepcopy(TINY_CONFIG)
-    config["scenes"]["fig5_long"].update(steps=2_000_000, stride=10_000)
+    config["scenes"]["fig5_long"].update(steps=600_000, stride=10_000)
     write_config(workdir, config)
     target = "results/data/md/fig5_long.nc"
     run = subprocess.Popen([sys.executable, "-m", "snakemake", "--cores", "2", target],
                            cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                            start_new_session=True)
+    output = []  # drained while it runs: a full pipe would block Snakemake
+    reader = threading.Thread(target=lambda: output.extend(run.stdout), daemon=True)
+    reader.start()
     log = workdir / "logs/md/fig5_long.log"
     deadline = time.monotonic() + 120
     while not (log.exists() and "steps (" in log.read_text()):
-        assert run.poll() is None and time.monotonic() < deadline, "the scene did not start"
+        assert run.poll() is None and time.monotonic() < deadline, b"".join(output).decode()
         time.sleep(0.2)
     os.killpg(run.pid, sig)
-    run.wait(timeout=60)
+    try:
+        run.wait(timeout=60)
+    except subprocess.TimeoutExpired:
+        os.killpg(run.pid, signal.SIGKILL)
+        pytest.fail("Snakemake still ran 60 s after the signal:\n"
+                    + b"".join(output).decode()[-3000:] + log.read_text()[-2000:])
+    reader.join(timeout=10)
     assert run.returncode != 0
     assert not (workdir / target).exists()
     assert not [p for p in (workdir / "results").rglob("*") if p.is_file()]
