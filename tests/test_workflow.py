@@ -232,9 +232,11 @@ def test_an_interrupted_scene_leaves_no_output_and_is_redone(workdir, sig):
     config["scenes"]["fig5_long"].update(steps=600_000, stride=10_000)
     write_config(workdir, config)
     target = "results/data/md/fig5_long.nc"
+    # SIGINT as at a terminal: a test runner started in the background inherits it ignored
     run = subprocess.Popen([sys.executable, "-m", "snakemake", "--cores", "2", target],
                            cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                           start_new_session=True)
+                           start_new_session=True,
+                           preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     output = []  # drained while it runs: a full pipe would block Snakemake
     reader = threading.Thread(target=lambda: output.extend(run.stdout), daemon=True)
     reader.start()
