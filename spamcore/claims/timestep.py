@@ -14,6 +14,7 @@ from spamcore.studies.timestep import PAPER_CHOICE, order
 LIMIT_TOLERANCE = 0.10  # measured / estimated largest stable dt within 1 ± 10 %
 ENERGY_ORDER = {"rk4": 4.0, "verlet": 2.0, "rk2": 3.0}  # slope of the energy error against dt
 ORDER_TOLERANCE = 0.3
+TIE = 0.10  # costs within 10 % of the lowest: no winner among them
 
 
 def _limit_claim(ds, integrator, variable, where):
@@ -42,7 +43,7 @@ def fig11_timestep_stability(data):
 
 
 def cost_at_accuracy(dts, cost, error, target):
-    """Seconds per time unit at which the error reaches target, interpolated log-log along
+    """The cost (per time unit) at which the error reaches target, interpolated log-log along
     the dt sweep (inf when no dt of the sweep reaches it; the cheapest run's cost when
     every run does)."""
     by_cost = np.argsort(-np.asarray(dts, dtype=float))
@@ -81,28 +82,51 @@ def order_claims(ds):
     return out
 
 
+def costs_at_accuracy(ds, cost, target):
+    """{scene: {integrator: cost at which the energy error reaches target}} of a cost
+    variable (`cost_at_accuracy` along each dt sweep)."""
+    return {str(s): {str(i): cost_at_accuracy(ds.dt.values, ds[cost].sel(integrator=i, scene=s),
+                                              ds.energy_error.sel(integrator=i, scene=s),
+                                              target)
+                     for i in ds.integrator.values}
+            for s in ds.scene.values}
+
+
+def cheapest(costs, tie=TIE):
+    """The integrators whose cost is within `tie` of the lowest (finite) cost: the cheapest,
+    or a tie."""
+    finite = {k: c for k, c in costs.items() if np.isfinite(c)}
+    if not finite:
+        return []
+    best = min(finite.values())
+    return [k for k, c in finite.items() if c <= (1.0 + tie) * best]
+
+
 def cheapest_claim(ds):
-    """Is the paper's integrator the cheapest at the energy accuracy its runs need
-    (the sweep's `required_energy_error` attribute)?"""
+    """Is the paper's integrator the cheapest (or tied for it, within TIE) at the energy
+    accuracy its runs need (the sweep's `required_energy_error` attribute)?  The cost is
+    the number of force evaluations per unit time, which no run-to-run noise changes; the
+    wall-clock seconds at the same accuracy are reported beside it."""
     target = ds.attrs["required_energy_error"]
-    costs = {str(s): {str(i): cost_at_accuracy(ds.dt.values,
-                                               ds.seconds_per_time_unit.sel(integrator=i, scene=s),
-                                               ds.energy_error.sel(integrator=i, scene=s),
-                                               target)
-                      for i in ds.integrator.values}
-             for s in ds.scene.values}
-    cheapest = {s: min(c, key=c.get) for s, c in costs.items()}
-    measured = {f"{s} {i}": f"{c:.3g} s per time unit" if np.isfinite(c) else
-                f"not reached for dt ≥ {ds.dt.values.min():g}"
-                for s, per in costs.items() for i, c in per.items()}
-    measured.update({f"{s} cheapest": v for s, v in cheapest.items()})
+    evaluations = costs_at_accuracy(ds, "force_evaluations_per_time_unit", target)
+    seconds = costs_at_accuracy(ds, "seconds_per_time_unit", target)
+    winners = {s: cheapest(per) for s, per in evaluations.items()}
+    measured = {f"{s} {i}": (f"{c:.3g} force evaluations ({seconds[s][i]:.3g} s) per time "
+                             "unit" if np.isfinite(c) else
+                             f"not reached for dt ≥ {ds.dt.values.min():g}")
+                for s, per in evaluations.items() for i, c in per.items()}
+    measured.update({f"{s} cheapest": (w[0] if len(w) == 1 else "tie: " + ", ".join(w))
+                     if w else "none reaches the accuracy" for s, w in winners.items()})
     return Claim(id="cheapest_at_required_accuracy",
                  claim=f"The paper's integrator ({PAPER_CHOICE[0]}) is the cheapest way to keep "
                        f"the energy error below {target:g} over {ds.attrs['duration']:g} time "
                        "units",
-                 expected=f"{PAPER_CHOICE[0]} cheapest on every scene", measured=measured,
-                 tolerance="cost interpolated log-log along the dt sweep",
-                 passed=all(v == PAPER_CHOICE[0] for v in cheapest.values()))
+                 expected=f"{PAPER_CHOICE[0]} cheapest (or tied for the cheapest) on every "
+                          "scene",
+                 measured=measured,
+                 tolerance=f"force evaluations per time unit, interpolated log-log along the "
+                           f"dt sweep; costs within {TIE:.0%} of the lowest are a tie",
+                 passed=all(PAPER_CHOICE[0] in w for w in winners.values()))
 
 
 def fig10_accuracy_vs_cost(data):

@@ -10,8 +10,10 @@ as unstable at the first non-finite or exploding energy.
 
 Accuracy against cost.  `accuracy_vs_cost` runs scenes for a sweep of dt with each integrator:
 the largest relative energy error over a fixed time, the rms position error against an RK4
-reference at a much smaller dt over a short horizon, and the wall-clock seconds per unit of
-simulated time.
+reference at a much smaller dt over a short horizon, and the cost per unit of simulated time:
+force evaluations (deterministic: the integrator's evaluations per step, and the first one;
+the claims compare these) and, as a second measure, wall-clock seconds (which vary from run
+to run by more than the integrators' difference at times).
 """
 
 import time
@@ -161,7 +163,9 @@ def accuracy_vs_cost(sweep, scene_dict):
     names, dts = list(scene_dict), list(sweep.dts)
     shape = (len(sweep.integrators), len(dts), len(names))
     out = {k: np.full(shape, np.nan) for k in ("energy_error", "position_error",
-                                                "seconds_per_time_unit")}
+                                                "seconds_per_time_unit",
+                                                "force_evaluations_per_time_unit",
+                                                "neighbour_list_builds")}
     stable = np.zeros(shape, dtype=bool)
     ref_error = np.empty(len(names))
     for c, name in enumerate(names):
@@ -180,8 +184,11 @@ def accuracy_vs_cost(sweep, scene_dict):
                                            duration=sweep.duration,
                                            frame_time=sweep.frame_time, skin=skin)
                 stable[a, b, c] = traj.status == "ok"
-                out["seconds_per_time_unit"][a, b, c] = seconds / traj.times[-1] if (
-                    traj.times[-1] > 0) else np.nan
+                done = traj.failed_step or int(round(traj.times[-1] / dt))
+                out["seconds_per_time_unit"][a, b, c] = seconds / (done * dt)
+                out["force_evaluations_per_time_unit"][a, b, c] = (
+                    integrators.integrator(integ).evaluations * done + 1) / (done * dt)
+                out["neighbour_list_builds"][a, b, c] = traj.rebuilds
                 if stable[a, b, c]:
                     out["energy_error"][a, b, c] = analysis.largest_energy_error(
                         traj.total_energy)
@@ -197,7 +204,14 @@ def accuracy_vs_cost(sweep, scene_dict):
                          "(NaN: the run blew up, see stable)", "1"),
         "position_error": ("rms position error against the RK4 reference at the horizon "
                            "(NaN: the run blew up)", "l"),
-        "seconds_per_time_unit": ("wall-clock seconds per unit of simulated time", "s t-1"),
+        "seconds_per_time_unit": ("wall-clock seconds per unit of simulated time (a second "
+                                  "measure of cost: it varies from run to run)", "s t-1"),
+        "force_evaluations_per_time_unit": ("force evaluations per unit of simulated time "
+                                            "(evaluations per step x steps + the first one, "
+                                            "over the time run): the cost the claims compare",
+                                            "t-1"),
+        "neighbour_list_builds": ("pair-list builds of the run (cell lists, each a fraction "
+                                  "of a force evaluation's work)", "1"),
         "stable": ("the run ended without a blow-up", "1"),
         "reference_error": ("rms difference of the reference at dt_ref and 2 dt_ref at the "
                             "horizon", "l"),

@@ -14,10 +14,14 @@ def integrator_style(name):
     return integ.colour, integ.marker
 
 
+COST = "force_evaluations_per_time_unit"
+
+
 def _accuracy_panel(ax, ds, scene, var):
-    """One scene's error `var` against cost: a line per integrator, runs that blew up as an x
-    at the top, the Pareto front and the paper's choice."""
-    cost = ds.seconds_per_time_unit
+    """One scene's error `var` against cost (force evaluations per time unit): a line per
+    integrator, runs that blew up as an x at the top, the Pareto front and the paper's
+    choice."""
+    cost = ds[COST]
     for integ in ds.integrator.values:
         colour, marker = integrator_style(integ)
         ax.loglog(cost.sel(scene=scene, integrator=integ),
@@ -35,24 +39,37 @@ def _accuracy_panel(ax, ds, scene, var):
     integ, dt = PAPER_CHOICE
     if dt in ds.dt.values:
         p = ds.sel(scene=scene, integrator=integ, dt=dt)
-        ax.plot(p.seconds_per_time_unit, p[var], "*", color="gold", markersize=11,
-                markeredgecolor="k", label=f"paper: {integ.upper()}, dt = {dt:g}", zorder=5)
+        ax.plot(p[COST], p[var], "*", color="gold", markersize=11, markeredgecolor="k",
+                label=f"paper: {integ.upper()}, dt = {dt:g}", zorder=5)
+
+
+def _wall_clock_panel(ax, ds, scene):
+    """The second measure: wall-clock seconds against force evaluations, per integrator."""
+    for integ in ds.integrator.values:
+        colour, marker = integrator_style(integ)
+        sel = ds.sel(scene=scene, integrator=integ)
+        ax.loglog(sel[COST], sel.seconds_per_time_unit, marker=marker, color=colour,
+                  markersize=3, linestyle="none")
+    ax.set_ylabel("wall-clock s per time unit", fontsize=7)
 
 
 def fig10_accuracy_vs_cost(data):
-    """Energy and position error against wall-clock cost for each integrator's dt sweep,
-    the Pareto front (dashed) and the paper's choice (star); one column per scene.  A run
-    that blew up is an x at the top, at its cost."""
+    """Energy and position error against the cost, force evaluations per unit simulated
+    time, of each integrator's dt sweep, with the Pareto front (dashed) and the paper's choice
+    (star); below, the wall-clock seconds those runs took.  One column per scene; a run that
+    blew up is an x at the top, at its cost."""
     ds = data["accuracy_vs_cost"]
-    fig, axes = style.subplots(2, ds.sizes["scene"], 5.4, squeeze=False, sharex="col")
+    fig, axes = style.subplots(3, ds.sizes["scene"], 6.6, squeeze=False, sharex="col",
+                               gridspec_kw={"height_ratios": [3, 3, 1.6]})
     rows = (("energy_error", r"largest $|E - E_0| / |E_0|$"),
             ("position_error", f"rms position error at t = {ds.attrs['horizon']:g}  [l]"))
     for col, scene in enumerate(ds.scene.values):
         axes[0, col].set_title(str(scene), fontsize=9)
-        axes[-1, col].set_xlabel("wall-clock seconds per unit simulated time")
+        axes[-1, col].set_xlabel("force evaluations per unit simulated time  [t$^{-1}$]")
         for row, (var, label) in enumerate(rows):
             _accuracy_panel(axes[row, col], ds, scene, var)
             axes[row, col].set_ylabel(label)
+        _wall_clock_panel(axes[2, col], ds, scene)
         axes[0, col].axhline(ds.attrs["required_energy_error"], color="0.5", linewidth=0.8,
                              linestyle=":")
     axes[0, 0].legend(frameon=False, fontsize=7)
