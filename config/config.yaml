@@ -92,35 +92,36 @@ lattice_dynamics:
   dispersion_h: 3.0         # h of the phonon dispersion figure (fig6)
   points_per_segment: 40    # k points per segment of the high-symmetry path
   coefficients: {rho: 1.0, grad: 1.0, curv: 1.0}   # a of each term where it is switched on
-  cells:                    # periodic cells whose zero modes are counted (odd and even sides)
-    odd: {square: [9, 9], triangular: [9, 5], hexagonal: [7, 5]}
-    even: {square: [10, 10], triangular: [10, 6], hexagonal: [8, 6]}
+  # Periodic boxes whose zero modes are counted; a box sees the phonons of the zone-boundary
+  # points (X, M, K) that its Bloch wavevectors admit.  few_k admits the fewest a rectangular
+  # box can (square: no X or M; triangular and honeycomb: one M of three, no K; their boxes
+  # always hold an even number of primitive rows), all_k admits every one.
+  cells:
+    few_k: {square: [9, 9], triangular: [11, 5], hexagonal: [7, 5]}
+    all_k: {square: [10, 10], triangular: [12, 6], hexagonal: [12, 6]}
 
-# The stability map (fig7): lattice dynamics and elastic verdicts over lattice x potential x
-# a_curv x h x cell, confirmed by MD at one h (5 seeds, both cells).
+# The stability map (fig7): lattice dynamics and elastic verdicts over kernel x lattice x
+# potential x a_curv x h x cell, confirmed by MD at one kernel and h (5 seeds, both cells).
+# One model on both sides: the same coefficients, mass, kernel and h (md.h on the h grid).
 stability_map:
+  kernels: [lucy, smooth]
+  coefficients: {rho: 1.0, grad: 1.0}   # a_rho, a_grad of every row; a_curv is swept
+  mass: 1.0
   a_curv: [0.1, 0.3, 1.0, 3.0, 10.0]
   h: {min: 2.0, max: 5.0, count: 13}
-  cells:                     # one odd and one even cell per lattice, also the MD boxes
-    odd: {square: [7, 7], triangular: [7, 5], hexagonal: [5, 3]}
-    even: {square: [8, 8], triangular: [6, 4], hexagonal: [4, 4]}
+  cells:                     # the boxes of the verdicts and of the MD runs (see above)
+    few_k: {square: [7, 7], triangular: [7, 5], hexagonal: [5, 3]}
+    all_k: {square: [8, 8], triangular: [6, 4], hexagonal: [6, 4]}
   md:
+    kernel: smooth                # its third derivative is continuous (fig9's claim)
     h: 3.0
     seeds: [1, 2, 3, 4, 5]
     a_curv: [0.1, 1.0, 10.0]      # MD confirms at these a_curv (a subset of the map's)
-    scene:                        # every other key of the MD runs
-      lattice: hexagonal          # replaced per map point
-      cells: [4, 3]               # replaced per map point
-      kernel: smooth
-      h: 3.0
-      mass: 1.0
-      coefficients: {rho: 1.0, grad: 1.0, curv: 1.0}   # a_rho, a_grad; curv per map point
-      rho0: null
+    run:                          # each box's perturbed stress-free lattice, as fig4
       integrator: rk4
       dt: 0.05
       steps: 40000
       stride: 500
-      seed: 1                     # replaced per map point
       displacement_rms: 0.02
       skin: 0.3
 

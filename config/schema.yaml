@@ -38,12 +38,13 @@ properties:
         exclusiveMinimum: 0
         default: 1.0
   scenes:
-    description: named MD scenes (perturbed-lattice runs); names are letters, digits, _ and -
+    description: >-
+      named MD scenes (perturbed-lattice runs); a name is 1-64 letters, digits, _ and - (it
+      becomes part of a file name)
     type: object
     minProperties: 1
-    additionalProperties: false
-    patternProperties:
-      "^[A-Za-z0-9_-]+$": {$ref: "#/$defs/scene"}
+    propertyNames: {$ref: "#/$defs/name"}
+    additionalProperties: {$ref: "#/$defs/scene"}
   melting:
     description: the melting criterion and the replica runs of the melting-time table
     type: object
@@ -85,17 +86,37 @@ properties:
               maxItems: 2
             default: [[4, 3], [8, 6]]
   stability_map:
-    description: stability verdicts of lattice dynamics, elastic theory and MD side by side
+    description: >-
+      stability verdicts of lattice dynamics, elastic theory and MD side by side, one model on
+      both sides (kernel, coefficients, mass, h)
     type: object
     additionalProperties: false
     default: {}
     properties:
+      kernels:
+        description: weight functions of the theory verdicts (md.kernel is one of them)
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {$ref: "#/$defs/kernel"}
+        default: [lucy, smooth]
+      coefficients:
+        description: a_rho and a_grad of every row (a_curv is swept), for theory and MD alike
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          rho: {type: number, exclusiveMinimum: 0, default: 1.0}
+          grad: {type: number, exclusiveMinimum: 0, default: 1.0}
+      mass: {type: number, exclusiveMinimum: 0, default: 1.0, description: particle mass m}
       a_curv:
         type: array
         minItems: 1
+        uniqueItems: true
         items: {type: number, exclusiveMinimum: 0}
         default: [0.1, 0.3, 1.0, 3.0, 10.0]
       h:
+        description: evenly spaced grid of the range h (md.h must be one of its values)
         type: object
         additionalProperties: false
         default: {}
@@ -104,25 +125,23 @@ properties:
           max: {type: number, exclusiveMinimum: 0, default: 5.0}
           count: {type: integer, minimum: 1, default: 13}
       cells:
+        description: >-
+          named periodic boxes per lattice (also the MD boxes); the labels become parts of
+          file names
         type: object
         minProperties: 1
         default:
-          odd: {square: [7, 7], triangular: [7, 5], hexagonal: [5, 3]}
-          even: {square: [8, 8], triangular: [6, 4], hexagonal: [4, 4]}
-        additionalProperties:
-          type: object
-          additionalProperties: false
-          required: [square, triangular, hexagonal]
-          properties:
-            square: {$ref: "#/$defs/cells"}
-            triangular: {$ref: "#/$defs/cells"}
-            hexagonal: {$ref: "#/$defs/cells"}
+          few_k: {square: [7, 7], triangular: [7, 5], hexagonal: [5, 3]}
+          all_k: {square: [8, 8], triangular: [6, 4], hexagonal: [6, 4]}
+        propertyNames: {$ref: "#/$defs/name"}
+        additionalProperties: {$ref: "#/$defs/cells_per_lattice"}
       md:
-        description: MD confirmation of the map at one h (omit for no MD verdicts)
+        description: MD confirmation of the map at one kernel and h (omit for no MD verdicts)
         type: object
         additionalProperties: false
-        required: [h, seeds, a_curv, scene]
+        required: [kernel, h, seeds, a_curv, run]
         properties:
+          kernel: {$ref: "#/$defs/kernel"}
           h: {type: number, exclusiveMinimum: 0}
           seeds:
             type: array
@@ -131,8 +150,19 @@ properties:
             items: {type: integer, minimum: 0}
           a_curv:
             type: array
+            uniqueItems: true
             items: {type: number, exclusiveMinimum: 0}
-          scene: {$ref: "#/$defs/scene"}
+          run:
+            type: object
+            additionalProperties: false
+            required: [integrator, dt, steps, stride, displacement_rms, skin]
+            properties:
+              integrator: {$ref: "#/$defs/integrator"}
+              dt: {type: number, exclusiveMinimum: 0}
+              steps: {type: integer, minimum: 1}
+              stride: {type: integer, minimum: 1}
+              displacement_rms: {type: number, minimum: 0}
+              skin: {type: number, minimum: 0}
   energy_conservation:
     description: energy error with the curvature term, Lucy's function against the smooth one
     type: object
@@ -344,20 +374,16 @@ properties:
           grad: {type: number, exclusiveMinimum: 0, default: 1.0}
           curv: {type: number, exclusiveMinimum: 0, default: 1.0}
       cells:
-        description: "named periodic cells, {label: {lattice: [nx, ny]}}"
+        description: >-
+          named periodic boxes per lattice, {label: {lattice: [nx, ny]}}, whose zero modes
+          are counted; the labels become coordinate values
         type: object
         minProperties: 1
         default:
-          odd: {square: [9, 9], triangular: [9, 5], hexagonal: [7, 5]}
-          even: {square: [10, 10], triangular: [10, 6], hexagonal: [8, 6]}
-        additionalProperties:
-          type: object
-          additionalProperties: false
-          required: [square, triangular, hexagonal]
-          properties:
-            square: {$ref: "#/$defs/cells"}
-            triangular: {$ref: "#/$defs/cells"}
-            hexagonal: {$ref: "#/$defs/cells"}
+          few_k: {square: [9, 9], triangular: [11, 5], hexagonal: [7, 5]}
+          all_k: {square: [10, 10], triangular: [12, 6], hexagonal: [12, 6]}
+        propertyNames: {$ref: "#/$defs/name"}
+        additionalProperties: {$ref: "#/$defs/cells_per_lattice"}
 $defs:
   # The allowed names of these four come from the registries of spamcore.core
   # (spamcore.config.with_registries): a new weight function is accepted at once.
@@ -366,6 +392,18 @@ $defs:
   integrator: {description: "an integrator of spamcore.core.integrators.INTEGRATORS"}
   stable_integrator: {description: "an integrator with a stable interval (rk4, verlet)"}
   potential: {description: "the terms switched on, of spamcore.core.potentials.POTENTIALS"}
+  name:
+    description: a label that becomes part of a file name
+    type: string
+    pattern: "^[A-Za-z0-9_-]{1,64}$"
+  cells_per_lattice:
+    type: object
+    additionalProperties: false
+    required: [square, triangular, hexagonal]
+    properties:
+      square: {$ref: "#/$defs/cells"}
+      triangular: {$ref: "#/$defs/cells"}
+      hexagonal: {$ref: "#/$defs/cells"}
   scene:
     type: object
     additionalProperties: false

@@ -10,11 +10,17 @@ key and what is allowed:
     config error at 'scenes.fig4.cells': 3 x 3 hexagonal cells make a 4.56 x 7.9 box, …
 
 The names the schema allows for weight functions, lattices, integrators and potentials are
-taken from the core's registries, so that a new registry entry is accepted at once.
+taken from the core's registries, so that a new registry entry is accepted at once.  Before
+the schema, every value is checked for what JSON Schema lets through: keys that are not
+strings, numbers that are not finite, integers beyond 64 bits; YAML files are read refusing
+a key given twice, and integers refuse whole-number floats (31.0).  Names that become parts
+of file names (scenes, cells) must match NAME whole.
 """
 
 import copy
 import dataclasses
+import math
+import re
 import types
 import typing
 from dataclasses import dataclass, field
@@ -134,23 +140,46 @@ class LatticeDynamics:
 
 
 @dataclass(frozen=True, kw_only=True)
-class MapMD:
-    """The stability map's MD confirmation: `seeds` runs of `scene` at range h per point."""
+class MapRun:
+    """How the stability map's MD runs are integrated (everything else is the map's)."""
 
+    integrator: str
+    dt: float
+    steps: int
+    stride: int
+    displacement_rms: float
+    skin: float
+
+
+@dataclass(frozen=True, kw_only=True)
+class MapMD:
+    """The stability map's MD confirmation: at each point, `seeds` runs of `run` with the
+    weight function `kernel` (one of the map's) at the range h (on the map's h grid)."""
+
+    kernel: str
     h: float
     seeds: tuple[int, ...]
     a_curv: tuple[float, ...]
-    scene: Scene
+    run: MapRun
 
 
 @dataclass(frozen=True, kw_only=True)
 class StabilityMap:
-    """fig7: theory verdicts over lattice × potential × a_curv × h × cell, MD at one h."""
+    """fig7: theory verdicts over kernel × lattice × potential × a_curv × h × cell, MD at one
+    kernel and h.  One model on both sides: the same coefficients (a_ρ, a_∇; a_c per row),
+    mass, kernel and h."""
 
+    kernels: tuple[str, ...]
+    coefficients: Coefficients
+    mass: float
     a_curv: tuple[float, ...]
     h: Grid
     cells: Cells
     md: MapMD | None = None
+
+    def theory(self):
+        """The map without its MD part: what the theory verdicts depend on."""
+        return dataclasses.replace(self, md=None)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -278,12 +307,33 @@ class Study:
 
 # --- reading and schema ------------------------------------------------------------------
 
+NAME = re.compile(r"[A-Za-z0-9_-]{1,64}")  # a scene or cell label: it becomes a file name
+INT64 = 2**63 - 1
+
+
+class StrictLoader(yaml.SafeLoader):
+    """Safe YAML that refuses a key given twice in one mapping (YAML keeps the last one
+    silently); keys merged in with `<<:` may still be overridden."""
+
+    def construct_mapping(self, node, deep=False):
+        seen = set()
+        for key_node, _ in node.value:
+            if key_node.tag == "tag:yaml.org,2002:merge" or not isinstance(key_node,
+                                                                           yaml.ScalarNode):
+                continue
+            if key_node.value in seen:
+                raise yaml.constructor.ConstructorError(
+                    None, None, f"the key {key_node.value!r} is given twice",
+                    key_node.start_mark)
+            seen.add(key_node.value)
+        return super().construct_mapping(node, deep=deep)
+
 
 def read_yaml(path):
-    """The YAML document at path; a ConfigError for a missing file or invalid YAML (with
-    its line and column)."""
+    """The YAML mapping at path; a ConfigError for a missing file, invalid YAML (with its
+    line and column), a key given twice, or a document that is not a mapping."""
     try:
-        return yaml.safe_load(Path(path).read_text())
+        document = yaml.load(Path(path).read_text(), Loader=StrictLoader)  # noqa: S506
     except FileNotFoundError:
         raise refusal(path, "no such file") from None
     except yaml.YAMLError as err:
@@ -291,6 +341,30 @@ def read_yaml(path):
         where = f" line {mark.line + 1}, column {mark.column + 1}" if mark else ""
         problem = getattr(err, "problem", None) or str(err).splitlines()[0]
         raise ConfigError(f"config error at '{path}'{where}: not valid YAML ({problem})") from None
+    if not isinstance(document, dict):
+        what = "an empty file" if document is None else f"a {type(document).__name__}"
+        raise refusal(path, f"must be a mapping of sections (key: value), got {what}")
+    return document
+
+
+def check_values(node, key=None):
+    """Refuse what JSON Schema lets through or crashes on: a key that is not a string, a
+    number that is not finite (.nan, .inf), an integer beyond 64 bits."""
+    where = key or "(top level)"
+    if isinstance(node, dict):
+        for name, value in node.items():
+            path = f"{key}.{name}" if key else str(name)
+            if not isinstance(name, str):
+                raise refusal(path, f"a key must be a name, got the {type(name).__name__} "
+                                    f"{name!r} (quote it)")
+            check_values(value, path)
+    elif isinstance(node, list):
+        for k, value in enumerate(node):
+            check_values(value, f"{key}.{k}" if key else str(k))
+    elif isinstance(node, float) and not math.isfinite(node):
+        raise refusal(where, f"must be a finite number, got {node}")
+    elif isinstance(node, int) and not isinstance(node, bool) and abs(node) > INT64:
+        raise refusal(where, f"must fit in 64 bits (at most 2^63 - 1), got {node}")
 
 
 def with_registries(schema):
@@ -320,30 +394,38 @@ def _schema_message(error):
     return refusal(key, message)
 
 
-def _filling_defaults(validator_class):
-    """A validator that also sets the schema's defaults of missing keys, as it descends."""
-    properties = validator_class.VALIDATORS["properties"]
+def _validator(filling_defaults=False):
+    """Draft 2020-12 with integers that are ints only (not 31.0), and, if asked, the schema's
+    defaults set on missing keys as it descends."""
+    base = jsonschema.Draft202012Validator
+    checker = base.TYPE_CHECKER.redefine(
+        "integer", lambda _, value: isinstance(value, int) and not isinstance(value, bool))
+    validators = {}
+    if filling_defaults:
+        properties = base.VALIDATORS["properties"]
 
-    def set_defaults(validator, props, instance, schema):
-        if isinstance(instance, dict):
-            for name, sub in props.items():
-                if "default" in sub:
-                    instance.setdefault(name, copy.deepcopy(sub["default"]))
-        yield from properties(validator, props, instance, schema)
+        def set_defaults(validator, props, instance, schema):
+            if isinstance(instance, dict):
+                for name, sub in props.items():
+                    if "default" in sub:
+                        instance.setdefault(name, copy.deepcopy(sub["default"]))
+            yield from properties(validator, props, instance, schema)
 
-    return jsonschema.validators.extend(validator_class, {"properties": set_defaults})
+        validators["properties"] = set_defaults
+    return jsonschema.validators.extend(base, validators, type_checker=checker)
 
 
 def validated(raw, schema):
-    """A copy of the config checked against the schema, with its defaults filled in; the
-    first error (by key) is refused."""
+    """A copy of the config checked value by value and against the schema, with its
+    defaults filled in; the first error (by key) is refused."""
+    check_values(raw)
     schema = with_registries(schema)
-    errors = sorted(jsonschema.Draft202012Validator(schema).iter_errors(raw),
+    errors = sorted(_validator()(schema).iter_errors(raw),
                     key=lambda e: [str(p) for p in e.absolute_path])
     if errors:
         raise _schema_message(errors[0])
     filled = copy.deepcopy(raw)
-    _filling_defaults(jsonschema.Draft202012Validator)(schema).validate(filled)
+    _validator(filling_defaults=True)(schema).validate(filled)
     return filled
 
 
@@ -372,14 +454,22 @@ def build(kind, value):
 
 
 def study(raw, schema):
-    """The Study of a config (a dict as loaded from YAML): checked against the schema,
-    built, and checked key against key.  Raises ConfigError."""
+    """The Study of a config (a dict as loaded from YAML): checked value by value, against
+    the schema, built, and checked key against key.  Raises ConfigError."""
     typed = build(Study, validated(raw, schema))
     check(typed)
     return typed
 
 
 # --- relations between keys ----------------------------------------------------------------
+
+
+def check_name(key, name):
+    """A label that becomes part of a file name: NAME, matched whole (a trailing newline or
+    a path separator is refused)."""
+    if not NAME.fullmatch(name):
+        raise refusal(key, f"{name!r} is not a name: 1-64 letters, digits, _ and - (it "
+                           "becomes part of a file name)")
 
 
 def check_box(key, lattice, cells, h):
@@ -421,9 +511,26 @@ def check_divides(key, step, total, total_name):
 
 
 def check_grid(key, grid):
-    """A grid's max must be above its min."""
-    if not grid.max > grid.min:
+    """A grid of several values runs upwards (max above min); a grid of one value has
+    max = min."""
+    if grid.count > 1 and not grid.max > grid.min:
         raise refusal(key, f"max must be greater than min, got min={grid.min}, max={grid.max}")
+    if grid.count == 1 and grid.max != grid.min:
+        raise refusal(key, f"a grid of one value needs max = min, got min={grid.min}, "
+                           f"max={grid.max}")
+
+
+def check_subset(key, values, allowed, allowed_key):
+    """Every value under key is one of `allowed` (the values of allowed_key)."""
+    extra = [v for v in values if v not in allowed]
+    if extra:
+        raise refusal(key, f"{extra} not in {allowed_key} {list(allowed)}")
+
+
+def check_cells(key, cells):
+    """Cell labels are names (they become coordinate values and file names)."""
+    for label in cells:
+        check_name(key, label)
 
 
 def check_replicas(study):
@@ -446,6 +553,16 @@ def check_accuracy_vs_cost(sweep, scenes):
     check_divides("accuracy_vs_cost.horizon", frame, sweep.horizon, "horizon")
     if sweep.horizon > sweep.duration:
         raise refusal("accuracy_vs_cost.horizon", "must not exceed duration")
+
+
+def check_energy_conservation(study):
+    """The scene is valid, and every dt (and the scene's) divides both durations."""
+    check_scene("energy_conservation.scene", study.scene)
+    for dt in study.dts:
+        check_divides("energy_conservation.dts", dt, study.duration, "duration")
+    for name in ("duration", "jump_duration"):
+        check_divides("energy_conservation.scene.dt", study.scene.dt, getattr(study, name),
+                      name)
 
 
 def check_timestep_stability(search):
@@ -473,23 +590,45 @@ def check_free_surfaces(surfaces):
                           f"must be at least 2h = {2 * run.h:g}, got {run.margin:g}")
 
 
-def check_map_boxes(smap):
-    """Every cell of the stability map is also an MD box: at least 2h long."""
-    if smap.md is None:
+def check_stability_map(smap):
+    """Cell labels are names; the a_c values have distinct labels; the MD side is the same
+    model: its kernel one of the map's, its h on the map's grid, its a_c among the map's;
+    every cell is a box at least 2h long, and the run's stride divides its steps."""
+    check_grid("stability_map.h", smap.h)
+    check_cells("stability_map.cells", smap.cells)
+    labels = [f"{a:g}" for a in smap.a_curv]
+    if len(set(labels)) < len(labels):
+        raise refusal("stability_map.a_curv", f"values must differ at 6 digits (they label "
+                                              f"rows and files), got {list(smap.a_curv)}")
+    md = smap.md
+    if md is None:
         return
+    check_subset("stability_map.md.kernel", [md.kernel], smap.kernels, "stability_map.kernels")
+    check_subset("stability_map.md.a_curv", md.a_curv, smap.a_curv, "stability_map.a_curv")
+    grid = smap.h.values
+    if not np.isclose(grid, md.h, rtol=0, atol=1e-9).any():
+        raise refusal("stability_map.md.h", f"must be a value of the h grid (the theory "
+                                            f"verdicts' h), got {md.h:g}; the grid holds "
+                                            f"{', '.join(f'{h:g}' for h in grid)}")
+    check_stride("stability_map.md.run", md.run.steps, md.run.stride)
     for label, per_lattice in smap.cells.items():
         for lat, cells in per_lattice.items():
-            check_box(f"stability_map.cells.{label}.{lat}", lat, cells, smap.md.scene.h)
+            check_box(f"stability_map.cells.{label}.{lat}", lat, cells, md.h)
 
 
 def check(study):
     """Every relation between keys of a built Study; the first broken one is refused."""
     check_grid("lattice_sums.h", study.lattice_sums.h)
     for name, scene in study.scenes.items():
+        check_name("scenes", name)
         check_scene(f"scenes.{name}", scene)
     check_replicas(study)
+    check_grid("lattice_dynamics.h", study.lattice_dynamics.h)
+    check_cells("lattice_dynamics.cells", study.lattice_dynamics.cells)
     if study.accuracy_vs_cost is not None:
         check_accuracy_vs_cost(study.accuracy_vs_cost, study.scenes)
+    if study.energy_conservation is not None:
+        check_energy_conservation(study.energy_conservation)
     if study.timestep_stability is not None:
         check_timestep_stability(study.timestep_stability)
     conv = study.lattice_sum_convergence
@@ -498,4 +637,4 @@ def check(study):
                   max(conv.cost_h))
     if study.free_surfaces is not None:
         check_free_surfaces(study.free_surfaces)
-    check_map_boxes(study.stability_map)
+    check_stability_map(study.stability_map)

@@ -53,11 +53,14 @@ TINY_CONFIG = {
                   "even": {"square": [6, 6], "triangular": [6, 4], "hexagonal": [4, 4]}},
     },
     "stability_map": {
+        "kernels": ["lucy", "smooth"],
+        "coefficients": {"rho": 1.0, "grad": 1.0},
         "a_curv": [1.0],
         "h": {"min": 3.0, "max": 3.0, "count": 1},
-        "cells": {"odd": {"square": [7, 7], "triangular": [7, 5], "hexagonal": [5, 3]}},
-        "md": {"h": 3.0, "seeds": [1, 2], "a_curv": [1.0],
-               "scene": {**TINY_SCENE, "kernel": "smooth", "steps": 200}},
+        "cells": {"few_k": {"square": [7, 7], "triangular": [7, 5], "hexagonal": [5, 3]}},
+        "md": {"kernel": "smooth", "h": 3.0, "seeds": [1, 2], "a_curv": [1.0],
+               "run": {"integrator": "rk4", "dt": 0.05, "steps": 200, "stride": 100,
+                       "displacement_rms": 0.02, "skin": 0.3}},
     },
     "energy_conservation": {
         "kernels": ["lucy", "smooth"], "dts": [0.05, 0.1], "duration": 10.0,

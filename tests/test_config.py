@@ -43,7 +43,7 @@ def test_the_tiny_config_builds_frozen_typed_objects():
 def test_the_default_config_is_accepted():
     study = _study(config.read_yaml(ROOT / "config/config.yaml"))
     assert study.free_surfaces.drops.a_grad == (0.0, 0.3, 1.0)
-    assert study.stability_map.md.scene.kernel == "smooth"
+    assert study.stability_map.md.kernel == "smooth" in study.stability_map.kernels
 
 
 def test_sections_left_out_are_none_and_defaults_are_filled():
@@ -95,6 +95,15 @@ BAD_CONFIGS = {
                                            "accuracy_vs_cost.scenes"),
     "horizon beyond the run": (("accuracy_vs_cost", "horizon"), 40.0,
                                "accuracy_vs_cost.horizon"),
+    "energy dt not dividing the duration": (("energy_conservation", "dts"), [0.05, 0.3],
+                                            "energy_conservation.dts"),
+    "energy scene's dt not dividing the jump run": (("energy_conservation", "jump_duration"),
+                                                    5.01, "energy_conservation.scene.dt"),
+    "energy scene's stride not dividing its steps": (("energy_conservation", "scene",
+                                                      "stride"), 300,
+                                                     "energy_conservation.scene.stride"),
+    "energy scene's box shorter than 2h": (("energy_conservation", "scene", "cells"), [3, 3],
+                                           "energy_conservation.scene.cells"),
     "stability search of an unstable integrator": (("timestep_stability", "integrators"),
                                                    ["rk2"], "timestep_stability.integrators.0"),
     "stability search from a stressed start": (("timestep_stability", "scene", "rho0"), 1.1,
@@ -103,8 +112,51 @@ BAD_CONFIGS = {
                                 "timestep_stability.potentials.0"),
     "cost box shorter than 2h": (("lattice_sum_convergence", "cost_h"), [2.0, 9.0],
                                  "lattice_sum_convergence.cost_cells"),
-    "map cell shorter than 2h": (("stability_map", "cells", "odd", "hexagonal"), [2, 2],
-                                 "stability_map.cells.odd.hexagonal"),
+    "map cell shorter than 2h": (("stability_map", "cells", "few_k", "hexagonal"), [2, 2],
+                                 "stability_map.cells.few_k.hexagonal"),
+    "map MD of a kernel the map lacks": (("stability_map", "kernels"), ["lucy"],
+                                         "stability_map.md.kernel"),
+    "map MD off the h grid": (("stability_map", "md", "h"), 3.1, "stability_map.md.h"),
+    "map MD a_curv not in the map": (("stability_map", "md", "a_curv"), [1.0, 2.0],
+                                     "stability_map.md.a_curv"),
+    "map MD stride not dividing its steps": (("stability_map", "md", "run", "stride"), 70,
+                                             "stability_map.md.run.stride"),
+    "map a_curv that label alike": (("stability_map", "a_curv"), [1.0, 1.0000001],
+                                    "stability_map.a_curv"),
+    "map grid of one value with max above min": (("stability_map", "h", "max"), 4.0,
+                                                 "stability_map.h"),
+    "reversed lattice-dynamics grid": (("lattice_dynamics", "h", "min"), 4.0,
+                                       "lattice_dynamics.h"),
+    "map cell label with a path": (("stability_map", "cells", "../up"),
+                                   TINY_CONFIG["stability_map"]["cells"]["few_k"],
+                                   "stability_map.cells"),
+    "map cell label with a trailing newline": (("stability_map", "cells", "few_k\n"),
+                                               TINY_CONFIG["stability_map"]["cells"]["few_k"],
+                                               "stability_map.cells"),
+    "lattice-dynamics cell label with a slash": (("lattice_dynamics", "cells", "a/b"),
+                                                 TINY_CONFIG["lattice_dynamics"]["cells"]["odd"],
+                                                 "lattice_dynamics.cells"),
+    "scene name with a trailing newline": (("scenes", "fig4x\n"), TINY_CONFIG["scenes"]["fig4"],
+                                           "scenes"),
+    "scene name too long": (("scenes", "s" * 65), TINY_CONFIG["scenes"]["fig4"], "scenes"),
+    "scene named by a number": (("scenes", 123), TINY_CONFIG["scenes"]["fig4"], "scenes.123"),
+    "cell labelled by a number": (("stability_map", "cells", 1),
+                                  TINY_CONFIG["stability_map"]["cells"]["few_k"],
+                                  "stability_map.cells.1"),
+    "NaN": (("scenes", "fig4", "dt"), float("nan"), "scenes.fig4.dt"),
+    "infinity": (("lattice_sums", "h", "max"), float("inf"), "lattice_sums.h.max"),
+    "minus infinity in a list": (("accuracy_vs_cost", "dts"), [0.1, float("-inf")],
+                                 "accuracy_vs_cost.dts.1"),
+    "a whole-number float for an integer count": (("lattice_sums", "h", "count"), 31.0,
+                                                  "lattice_sums.h.count"),
+    "a whole-number float for steps": (("scenes", "fig4", "steps"), 400.0,
+                                       "scenes.fig4.steps"),
+    "a whole-number float for a stride": (("scenes", "fig5", "stride"), 100.0,
+                                          "scenes.fig5.stride"),
+    "a whole-number float in cells": (("scenes", "fig4", "cells"), [4.0, 3],
+                                      "scenes.fig4.cells.0"),
+    "a boolean for an integer": (("scenes", "fig4", "seed"), True, "scenes.fig4.seed"),
+    "an integer beyond 64 bits": (("scenes", "fig4", "steps"), 2**64, "scenes.fig4.steps"),
     "drop margin below 2h": (("free_surfaces", "drops", "margin"), 5.0,
                              "free_surfaces.drops.margin"),
     "negative friction": (("free_surfaces", "drops", "friction"), -0.1,
@@ -149,3 +201,48 @@ def test_yaml_errors_and_missing_files_name_the_file(tmp_path):
         config.read_yaml(path)
     with pytest.raises(config.ConfigError, match="no such file"):
         config.read_yaml(tmp_path / "missing.yaml")
+
+
+def test_a_key_given_twice_is_refused_but_a_merge_may_be_overridden(tmp_path):
+    path = tmp_path / "config.yaml"
+    path.write_text("scenes:\n  fig4: &fig4\n    dt: 0.05\n    steps: 10\n    dt: 0.1\n")
+    with pytest.raises(config.ConfigError, match=r"config.yaml' line 5, column 5: not valid "
+                                                 r"YAML \(the key 'dt' is given twice\)"):
+        config.read_yaml(path)
+    path.write_text("a: &a {dt: 0.05, steps: 10}\nb:\n  <<: *a\n  dt: 0.1\n")
+    assert config.read_yaml(path)["b"] == {"dt": 0.1, "steps": 10}
+
+
+@pytest.mark.parametrize("text, what", [("", "an empty file"), ("- 1\n- 2\n", "a list"),
+                                        ("3\n", "a int")])
+def test_a_config_file_that_is_not_a_mapping_is_refused(tmp_path, text, what):
+    path = tmp_path / "overlay.yaml"
+    path.write_text(text)
+    with pytest.raises(config.ConfigError, match=f"overlay.yaml': must be a mapping of "
+                                                 f"sections .*, got {what}"):
+        config.read_yaml(path)
+
+
+def test_json_nan_and_infinity_are_refused():
+    import json
+
+    raw = json.loads(json.dumps(TINY_CONFIG).replace('"dt": 0.05', '"dt": NaN', 1))
+    with pytest.raises(config.ConfigError, match="must be a finite number, got nan"):
+        _study(raw)
+    raw = json.loads(json.dumps(TINY_CONFIG).replace('"mass": 1.0', '"mass": Infinity', 1))
+    with pytest.raises(config.ConfigError, match="lattice_sums.mass': must be a finite"):
+        _study(raw)
+
+
+def test_jobs_that_would_exceed_the_machine_are_warned_of():
+    from spamcore.studies import estimates
+
+    study = _study(TINY_CONFIG)
+    assert estimates.warnings(study) == []
+    long = _with(("scenes", "fig5_long", "steps"), 400_000_000)
+    lines = estimates.warnings(_study(long))
+    assert len(lines) == 2 and all(ln.startswith("warning: job md_") for ln in lines)
+    assert "md_scene fig5_long will take about" in lines[0] and "h on this machine" in lines[0]
+    big = _with(("scenes", "fig4", "stride"), 1)
+    lines = estimates.warnings(_study(big), memory=2**20)
+    assert any("md_scene fig4 needs about" in ln and "a longer stride" in ln for ln in lines)

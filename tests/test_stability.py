@@ -1,12 +1,16 @@
 """The stability map: verdict rules, the theory map, combination with MD, explanations."""
 
+import dataclasses
+
 import numpy as np
+import pytest
 import xarray as xr
 from conftest import typed_scene
 
 from spamcore import config
 from spamcore.claims import conservation as conservation_claims
 from spamcore.claims import stability_map as map_claims
+from spamcore.core.potentials import Coefficients
 from spamcore.studies import conservation, stability
 
 
@@ -31,61 +35,100 @@ def test_combinations_sweep_a_curv_only_with_curvature():
     assert combos == [("rho", 0.0), ("rho_curv", 0.1), ("rho_curv", 1.0)]
 
 
+CELLS = {"few_k": {"square": (5, 5), "triangular": (5, 3), "hexagonal": (5, 3)},
+         "all_k": {"square": (6, 6), "triangular": (6, 4), "hexagonal": (6, 4)}}
+RUN = config.MapRun(integrator="rk4", dt=0.05, steps=200, stride=100, displacement_rms=0.02,
+                    skin=0.3)
+
+
+def _map(kernels=("smooth",), md=True, a_curv=(1.0,), cells=CELLS):
+    return config.StabilityMap(
+        kernels=kernels, coefficients=Coefficients(1.0, 0.5), mass=1.0, a_curv=a_curv,
+        h=config.Grid(min=3.0, max=3.0, count=1), cells=cells,
+        md=config.MapMD(kernel=kernels[-1], h=3.0, seeds=(1, 2), a_curv=a_curv, run=RUN)
+        if md else None)
+
+
 def test_md_points_of_a_map_and_their_names():
-    smap = config.StabilityMap(a_curv=(0.1, 1.0), h=config.Grid(min=2.0, max=5.0, count=3),
-                               cells={"odd": {}, "even": {}},
-                               md=config.MapMD(h=3.0, seeds=(1,), a_curv=(1.0,),
-                                               scene=typed_scene()))
+    smap = _map(a_curv=(0.1, 1.0))
     points = stability.md_points(smap)
-    assert len(points) == 3 * 4 * 2  # lattices × (rho, rho_grad, rho_curv 1, rho_grad_curv 1)
-    assert points[0].name == "square/rho_ac0_odd"
-    assert {p.combination for p in points} == {"rho a_c=0", "rho_grad a_c=0", "rho_curv a_c=1",
+    assert len(points) == 3 * 6 * 2  # lattices × (rho, rho_grad, 2 rho_curv, 2 rho_grad_curv)
+    assert points[0].name == "square/rho_ac0_few_k"
+    assert {p.combination for p in points} >= {"rho a_c=0", "rho_curv a_c=0.1",
                                                "rho_grad_curv a_c=1"}
-    assert stability.md_points(config.StabilityMap(a_curv=(1.0,), h=smap.h, cells={})) == []
+    assert stability.md_points(_map(md=False)) == []
 
 
-CELLS = {"odd": {"square": [5, 5], "triangular": [5, 3], "hexagonal": [3, 3]},
-         "even": {"square": [6, 6], "triangular": [6, 4], "hexagonal": [4, 4]}}
+def test_the_md_runs_of_a_point_are_the_maps_model():
+    """Kernel, h, mass, a_ρ and a_∇ come from the map's keys, a_c from the point: nothing
+    else can differ between the theory and the MD of one point."""
+    smap = _map(kernels=("lucy", "smooth"))
+    point = stability.MapPoint("triangular", "rho_grad_curv", 1.0, "all_k")
+    scenes = stability.md_scenes(smap, point)
+    assert [s.seed for s in scenes] == [1, 2]
+    s = scenes[0]
+    assert (s.kernel, s.h, s.mass, s.cells, s.rho0) == ("smooth", 3.0, 1.0, (6, 4), None)
+    assert s.coefficients == Coefficients(1.0, 0.5, 1.0)
+    rho = stability.md_scenes(smap, stability.MapPoint("square", "rho", 0.0, "few_k"))[0]
+    assert rho.coefficients == Coefficients(1.0, 0.0, 0.0)
 
 
-def _theory():
-    return stability.theory_map(["square", "hexagonal"], ["rho", "rho_grad", "rho_grad_curv"],
-                                [1.0], [3.0], cells=CELLS, kernel="smooth")
+def test_boxes_admit_the_zone_boundary_points_their_labels_say():
+    from spamcore.theory import lattice_dynamics
+
+    few, all_ = ({lat: lattice_dynamics.admitted_points(lat, c) for lat, c in CELLS[k].items()}
+                 for k in ("few_k", "all_k"))
+    assert few["square"] == {"X": (0, 2), "M": (0, 1)}
+    assert few["triangular"] == few["hexagonal"] == {"M": (1, 3), "K": (0, 2)}
+    assert all(n == m for points in all_.values() for n, m in points.values())
+
+
+def _theory(kernels=("lucy", "smooth")):
+    smap = _map(kernels=kernels)
+    return stability.theory_map(dataclasses.replace(smap, md=None)), smap
 
 
 def test_theory_map_verdicts():
-    ds = _theory()
-    assert dict(ds.ld_verdict.sizes) == {"lattice": 2, "combination": 3, "h": 1, "cell": 2}
+    ds, _ = _theory()
+    assert dict(ds.ld_verdict.sizes) == {"kernel": 2, "lattice": 3, "combination": 4, "h": 1,
+                                         "cell": 2}
     v = ds.ld_verdict.sel(h=3.0)
     assert (v.sel(combination="rho a_c=0") == stability.UNSTABLE).all()  # N zero modes
     assert (v.sel(combination="rho_grad a_c=0") == stability.SOFT).all()  # soft shear
     assert (ds.elastic_verdict.sel(combination="rho_grad a_c=0") == stability.UNSTABLE).all()
-    assert (ds.elastic_verdict.sel(combination="rho_grad_curv a_c=1") == stability.STABLE).all()
+    assert ds.attrs["admits_few_k_square"] == "X 0/2, M 0/1"
+    assert ds.attrs["cells_all_k_hexagonal"] == "6x4" and ds.attrs["a_grad"] == 0.5
 
 
-def test_combine_and_claims_explain_disagreements():
-    theory = _theory()
-    points = []
-    for lat in ("square", "hexagonal"):
-        for comb, pot, a in (("rho a_c=0", "rho", 0.0), ("rho_grad a_c=0", "rho_grad", 0.0)):
-            for cell in ("odd", "even"):
-                melted = comb.startswith("rho a_c")
-                ds = xr.Dataset({"melting_time": ("seed", [10.0 if melted else np.nan] * 2),
-                                 "max_energy_error": ("seed", [1e-6, 1e-6])},
-                                coords={"seed": [1, 2]})
-                ds.attrs.update(lattice=lat, potential=pot, a_curv=a, cell_label=cell,
-                                duration=100.0, displacement_rms=0.02,
-                                md_verdict=stability.UNSTABLE if melted else stability.STABLE)
-                points.append(ds)
-    out = stability.combine(theory, points, 3.0)
-    assert out.attrs["md_displacement_rms"] == 0.02
+def _point(smap, lat, pot, cell, melted):
+    scenes = stability.md_scenes(smap, stability.MapPoint(lat, pot, 0.0, cell))
+    ds = xr.Dataset({"melting_time": ("seed", [10.0 if melted else np.nan] * 2),
+                     "max_energy_error": ("seed", [1e-6, 1e-6])}, coords={"seed": [1, 2]})
+    ds.attrs.update(stability.run_attributes(scenes), lattice=lat, potential=pot, a_curv=0.0,
+                    cell_label=cell, duration=10.0,
+                    md_verdict=stability.UNSTABLE if melted else stability.STABLE)
+    return ds
+
+
+def test_combine_and_claims_compare_the_same_model_and_explain_disagreements():
+    theory, smap = _theory()
+    points = [_point(smap, lat, pot, cell, pot == "rho")
+              for lat in ("square", "hexagonal") for pot in ("rho", "rho_grad")
+              for cell in CELLS]
+    out = stability.combine(theory, points)
+    assert (out.attrs["md_kernel"], out.attrs["md_h"], list(out.attrs["md_seeds"])) == (
+        "smooth", 3.0, [1, 2])
     assert out.md_verdict.sel(lattice="square", combination="rho_grad_curv a_c=1",
-                              cell="odd") == stability.NOT_RUN
+                              cell="few_k") == stability.NOT_RUN
     claims = {c.id: c for c in map_claims.fig7_stability_map({"stability_map": out})}
     assert len(claims) == 4
     assert claims["agree_square_rho_a_c=0"].passed is True
+    assert "smooth" in claims["agree_square_rho_a_c=0"].claim
     soft = claims["agree_square_rho_grad_a_c=0"]
     assert soft.passed is False and "soft shear" in soft.details["why"]
+    other = _point(dataclasses.replace(smap, mass=2.0), "square", "rho", "few_k", True)
+    with pytest.raises(ValueError, match="differ in mass"):
+        stability.combine(theory, [*points, other])
 
 
 def test_energy_jumps_are_found_at_pair_crossings():
@@ -104,22 +147,13 @@ def test_energy_jumps_are_found_at_pair_crossings():
 
 
 def test_md_point_records_a_blow_up_instead_of_raising():
-    scene = typed_scene(kernel="smooth", coefficients={"rho": 1.0, "grad": 1.0},
-                        integrator="verlet", dt=20.0, steps=200)
-    point = stability.MapPoint("hexagonal", "rho_grad", 0.0, "odd")
-    md = config.MapMD(h=3.0, seeds=(1, 2), a_curv=(), scene=scene)
-    ds = stability.md_point(point, md, (4, 3), 1.0)
+    point = stability.MapPoint("hexagonal", "rho_grad", 0.0, "few_k")
+    blowing = [typed_scene(kernel="smooth", coefficients={"rho": 1.0, "grad": 1.0},
+                           integrator="verlet", dt=20.0, steps=200, seed=k) for k in (1, 2)]
+    ds = stability.md_point(point, blowing, 1.0)
     assert (ds.blow_up_step > 0).all() and (ds.blow_up_step <= 200).all()
     assert np.isinf(ds.max_energy_error).all()
     assert ds.attrs["md_verdict"] == stability.NO_VERDICT
-    fine = stability.md_point(point, config.MapMD(h=3.0, seeds=(1,), a_curv=(),
-                                                  scene=scene.with_(dt=0.05)), (4, 3), 1.0)
+    assert ds.attrs["kernel"] == "smooth" and list(ds.attrs["seeds"]) == [1, 2]
+    fine = stability.md_point(point, [blowing[0].with_(dt=0.05)], 1.0)
     assert int(fine.blow_up_step[0]) == 0
-
-
-def test_the_md_scene_of_a_point_switches_its_terms():
-    template = typed_scene(coefficients={"rho": 0.5, "grad": 2.0})
-    scene = stability.md_scene(template, stability.MapPoint("square", "rho_curv", 3.0, "odd"),
-                               (7, 7), 4)
-    assert scene.coefficients.array().tolist() == [0.5, 0.0, 3.0]
-    assert (scene.lattice, scene.cells, scene.seed) == ("square", (7, 7), 4)

@@ -87,7 +87,8 @@ def stabilises(ld, el, lattice, potential, *, id, claim):
                  if extra[:, k].any()}
     measured = {
         "lattice dynamics": "only translations are zero modes" if not extra.any() else
-        "; ".join(f"extra zero modes in the {c} cell for h in "
+        "; ".join(f"extra zero modes in the {c} box ({ld.attrs[f'cells_{c}_{lattice}']}, "
+                  f"admitting {ld.attrs[f'admits_{c}_{lattice}']}) for h in "
                   + ", ".join(f"{a:g}–{b:g}" for a, b in runs) for c, runs in bad_cells.items()),
         "elastic": f"C44 > 0 at all h (min {float(c44.min()):.3g})" if not soft.any() else
         "C44 = 0 (soft shear) for h in " + ", ".join(f"{a:g}–{b:g}"

@@ -1,7 +1,9 @@
 """fig7: do lattice dynamics, elastic theory and MD agree on which lattice is stable?
 
-Input: the Dataset of `studies.stability.combine` (theory verdicts over h, MD verdicts at
-the map's MD h).  One claim per MD point; where the methods disagree, the claim says why.
+Input: `data["stability_map"]`, the Dataset of `studies.stability.combine` (theory verdicts
+over kernel and h, MD verdicts at one kernel and h).  One claim per MD point, comparing one
+model: the theory verdicts of the MD's kernel at the MD's h (the same coefficients and mass
+by construction).  Where the methods disagree, the claim says why.
 """
 
 import numpy as np
@@ -15,9 +17,8 @@ def _verdicts(cells, md):
     return ", ".join(f"{c} {VERDICT_LABELS[v]}" for c, v in zip(cells, md, strict=True))
 
 
-def explain(ld, el, md, cells, rms):
-    """Words for a disagreement between theory (LD per cell + elastic) and MD (per cell; the
-    MD runs start from displacements of rms `rms`)."""
+def explain(ld, el, md, cells, ds, lattice):
+    """Words for a disagreement between theory (LD per cell + elastic) and MD (per cell)."""
     if NO_VERDICT in md:
         return (f"MD gives no verdict: an energy error above {NO_VERDICT_ENERGY_ERROR:g} "
                 "(integrator failure)")
@@ -25,24 +26,30 @@ def explain(ld, el, md, cells, rms):
     md_stable = all(v == STABLE for v in md if v != NOT_RUN)
     if theory_stable and not md_stable:
         return ("MD melts although the harmonic lattice is stable: a finite-amplitude "
-                f"(anharmonic) instability of the rms {rms:g} start")
+                f"(anharmonic) instability of the rms {ds.attrs['md_displacement_rms']:g} "
+                "start")
     extra = [c for c, v in zip(cells, ld, strict=True) if v == UNSTABLE]
     if extra and len(extra) < len(cells):
-        return (f"zero modes only in the {', '.join(extra)} cell (wavevectors the other cell "
-                "lacks); MD in the same cells: " + _verdicts(cells, md))
+        admits = "; ".join(f"{c}: {ds.attrs[f'admits_{c}_{lattice}']}" for c in cells)
+        return (f"zero modes only in the {', '.join(extra)} box, at zone-boundary wavevectors "
+                f"the other box lacks ({admits}); MD in the same boxes: " + _verdicts(cells, md))
     if not extra and el != STABLE:
-        return ("soft shear (C44 = 0, ω ∝ k²) without zero modes at the cell's wavevectors: "
+        return ("soft shear (C44 = 0, ω ∝ k²) without zero modes at the box's wavevectors: "
                 "the restoring force is weak, not absent; MD within the run: "
                 + _verdicts(cells, md))
-    return ("zero modes in every cell, yet no seed melted within the run: motion along the "
+    return ("zero modes in every box, yet no seed melted within the run: motion along the "
             "flat directions is driven only by anharmonic coupling and is slow")
 
 
-def agreement(ds, lattice, combination, k, cells):
-    """The claim that theory and MD agree at one (lattice, combination), at h index k."""
+def agreement(ds, lattice, combination, cells):
+    """The claim that theory and MD agree at one (lattice, combination): the theory of the
+    MD's kernel at the MD's h."""
+    kernel, h = ds.attrs["md_kernel"], ds.attrs["md_h"]
+    k = int(np.argmin(np.abs(ds.h.values - h)))  # on the grid: the config makes sure
+    theory = ds.sel(kernel=kernel, lattice=lattice, combination=combination).isel(h=k)
     md = [int(v) for v in ds.md_verdict.sel(lattice=lattice, combination=combination).values]
-    ld = [int(v) for v in ds.ld_verdict.sel(lattice=lattice, combination=combination).isel(h=k)]
-    el = int(ds.elastic_verdict.sel(lattice=lattice, combination=combination).isel(h=k))
+    ld = [int(v) for v in theory.ld_verdict.values]
+    el = int(theory.elastic_verdict)
     theory_stable = all(v == STABLE for v in ld) and el == STABLE
     md_stable = all(v == STABLE for v in md)
     md_unstable = all(v in (UNSTABLE, SOFT) for v in md)
@@ -50,11 +57,10 @@ def agreement(ds, lattice, combination, k, cells):
     measured = {**{f"LD {c}": VERDICT_LABELS[v] for c, v in zip(cells, ld, strict=True)},
                 "elastic": VERDICT_LABELS[el],
                 **{f"MD {c}": VERDICT_LABELS[v] for c, v in zip(cells, md, strict=True)}}
-    details = {} if agree else {"why": explain(ld, el, md, cells,
-                                               ds.attrs["md_displacement_rms"])}
+    details = {} if agree else {"why": explain(ld, el, md, cells, ds, lattice)}
     return Claim(id=f"agree_{lattice}_{combination.replace(' ', '_')}",
-                 claim=f"{lattice}, {combination}, h = {ds.h.values[k]:g}: lattice dynamics, "
-                       "elastic theory and MD agree on stability",
+                 claim=f"{lattice}, {combination}, {kernel}, h = {ds.h.values[k]:g}: lattice "
+                       "dynamics, elastic theory and MD of the same model agree on stability",
                  expected="same verdict", measured=measured,
                  tolerance="theory stable ⇔ no MD seed melts",
                  passed=None if NO_VERDICT in md else agree, details=details)
@@ -63,9 +69,8 @@ def agreement(ds, lattice, combination, k, cells):
 def fig7_stability_map(data):
     """One claim per MD point of the map: do theory (LD, elastic) and MD agree?"""
     ds = data["stability_map"]
-    k = int(np.argmin(np.abs(ds.h.values - ds.attrs["md_h"])))
     cells = [str(c) for c in ds.cell.values]
-    return [agreement(ds, str(lat), str(comb), k, cells)
+    return [agreement(ds, str(lat), str(comb), cells)
             for lat in ds.lattice.values for comb in ds.combination.values
             if not all(int(v) == NOT_RUN
                        for v in ds.md_verdict.sel(lattice=lat, combination=comb).values)]

@@ -139,10 +139,10 @@ def _section4_figures(study):
     cells = " and ".join(f"'{c}'" for c in smap.cells)
     md = smap.md
     md_words = ("" if md is None else
-                f", and molecular dynamics at h = {md.h:g} ({len(md.seeds)} seeds of "
-                f"{md.scene.steps} {md.scene.integrator} steps, {_kernel_words(md.scene.kernel)}"
-                "; red: all melt within the run, orange: some, green: none, grey: energy "
-                f"error above {NO_VERDICT_ENERGY_ERROR:g}, so no verdict)")
+                f", and molecular dynamics of {_kernel_words(md.kernel)} at h = {md.h:g} "
+                f"({len(md.seeds)} seeds of {md.run.steps} {md.run.integrator} steps; red: all "
+                "melt within the run, orange: some, green: none, grey: energy error above "
+                f"{NO_VERDICT_ENERGY_ERROR:g}, so no verdict)")
     return [
         Figure(name="fig6_phonons", category=EXTENSIONS, subcategory=LATTICE_DYNAMICS,
                data=("lattice_dynamics",), plot="phonons:fig6_phonons",
@@ -159,12 +159,16 @@ def _section4_figures(study):
                data=("stability_map",), plot="stability_map:fig7_stability_map",
                claims=None if md is None else "stability_map:fig7_stability_map",
                caption="**Fig. 7 (extension).** Which lattice is stable under which "
-                       "potential, by three methods side by side: lattice dynamics (zero "
-                       "modes of the exact Hessian beyond the two translations: red; none, "
-                       "but a soft shear branch ω ∝ k²: orange; stable: green) for the "
-                       f"periodic cells {cells}, elastic theory (relaxed C44 > 0) over "
-                       f"h{md_words}. Rows: lattice × potential × curvature coefficient a_c. "
-                       "The validation table explains where the methods disagree."),
+                       "potential, by three methods side by side, one model throughout "
+                       f"(a_ρ = {smap.coefficients.rho:g}, a_∇ = {smap.coefficients.grad:g}, "
+                       "a_c per row): lattice dynamics (zero modes of the exact Hessian beyond "
+                       "the two translations: red; none, but a soft shear branch ω ∝ k²: "
+                       f"orange; stable: green) in the periodic boxes {cells}, and elastic "
+                       "theory (relaxed C44 > 0), over h for each weight function"
+                       f"{md_words}. Rows: lattice × potential × curvature coefficient a_c. "
+                       "The legend lists the zone-boundary points each box admits; the "
+                       "validation table compares the MD with the theory of its own weight "
+                       "function at its h, and explains where they disagree."),
     ]
 
 
@@ -211,10 +215,12 @@ def _speed_figures(study):
                     f"{', '.join(sweep.integrators)} over a sweep of dt on the scenes "
                     f"{', '.join(sweep.scenes)}. Top: the largest relative total-energy error "
                     f"over t = {sweep.duration:g} (dotted: the accuracy the paper's runs need, "
-                    f"{sweep.required_energy_error:g}); bottom: the rms position error against "
+                    f"{sweep.required_energy_error:g}); middle: the rms position error against "
                     f"an RK4 reference at dt = {sweep.reference_dt:g}, at t = "
-                    f"{sweep.horizon:g}, before chaos amplifies it. Cost: wall-clock seconds "
-                    "per unit of simulated time (single thread). Dashed: the Pareto front; "
+                    f"{sweep.horizon:g}, before chaos amplifies it. Cost: force evaluations "
+                    "per unit of simulated time (RK4 four a step, RK2 two, Verlet one), "
+                    "which no run-to-run noise changes; the bottom row gives the wall-clock "
+                    "seconds of the same runs (single thread). Dashed: the Pareto front; "
                     "star: the paper's choice; x at the top: a run that blew up."))
     search = study.timestep_stability
     if search is not None:

@@ -13,11 +13,12 @@ import numpy as np
 import xarray as xr
 
 from spamcore import io
+from spamcore.config import Scene
 from spamcore.core import dynamics
 from spamcore.core.analysis import NO_VERDICT_ENERGY_ERROR
 from spamcore.core.lattices import LATTICES
 from spamcore.core.potentials import POTENTIALS, Coefficients
-from spamcore.studies import scenes
+from spamcore.studies.scenes import run
 from spamcore.theory import elastic, lattice_dynamics
 
 STABLE, SOFT, UNSTABLE, NO_VERDICT, NOT_RUN = 2, 1, 0, -1, -2
@@ -76,21 +77,12 @@ def md_points(smap):
             for pot, a in combinations(POTENTIALS, smap.md.a_curv) for cell in smap.cells]
 
 
-DENSITY_AND_GRADIENT = Coefficients(1.0, 1.0)  # a_ρ, a_∇ of the map (a_c is swept)
-
-
-def theory_map(lattice_names, potentials, a_curv_values, h_values, *, cells, kernel,
-               coefficients=DENSITY_AND_GRADIENT, mass=1.0):
-    """Dataset over (lattice, combination, h, cell): zero_modes, ld_verdict; and over
-    (lattice, combination, h): C44 (relaxed) and elastic_verdict.  The combinations switch
-    the terms of their potential label on, with a_ρ and a_∇ of `coefficients`."""
-    lattices = list(lattice_names)
-    combos = combinations(potentials, a_curv_values)
-    h_values = np.asarray(h_values, dtype=np.float64)
-    labels = list(cells)
+def _kernel_map(lattices, combos, h_values, cells, *, kernel, coefficients, mass):
+    """(zero modes, LD verdicts) over (lattice, combination, h, cell) and (C44, C11) over
+    (lattice, combination, h) of one weight function."""
     shape = (len(lattices), len(combos), len(h_values))
-    zero = np.zeros((*shape, len(labels)), dtype=np.int64)
-    ldv = np.zeros((*shape, len(labels)), dtype=np.int64)
+    zero = np.zeros((*shape, len(cells)), dtype=np.int64)
+    ldv = np.zeros((*shape, len(cells)), dtype=np.int64)
     c44, c11 = np.zeros(shape), np.zeros(shape)
     for a, lat in enumerate(lattices):
         for b, (pot, a_curv) in enumerate(combos):
@@ -100,22 +92,40 @@ def theory_map(lattice_names, potentials, a_curv_values, h_values, *, cells, ker
                 c44[a, b, c], c11[a, b, c] = cs["C44"], cs["C11"]
                 exps = lattice_dynamics.low_k_exponents(lat, kernel, h, co, mass)
                 slowest = np.nan if np.isnan(exps).any() else exps.max()  # softest branch
-                for d, label in enumerate(labels):
+                for d, label in enumerate(cells):
                     zero[a, b, c, d] = lattice_dynamics.zero_modes(
                         lat, cells[label][lat], kernel, h, co, mass)[0]
                     ldv[a, b, c, d] = ld_verdict(zero[a, b, c, d], slowest)
+    return zero, ldv, c44, c11
+
+
+def theory_map(smap):
+    """Dataset of a `StabilityMap`'s theory verdicts over (kernel, lattice, combination, h,
+    cell): zero_modes, ld_verdict; and over (kernel, lattice, combination, h): C44 (relaxed)
+    and elastic_verdict.  The combinations switch the terms of their potential label on,
+    with the map's a_ρ and a_∇; the attributes give each cell and the zone-boundary points
+    its box admits."""
+    lattices, labels, h_values = list(LATTICES), list(smap.cells), smap.h.values
+    combos = combinations(POTENTIALS, smap.a_curv)
+    maps = [_kernel_map(lattices, combos, h_values, smap.cells, kernel=k,
+                        coefficients=smap.coefficients, mass=smap.mass) for k in smap.kernels]
+    zero, ldv, c44, c11 = (np.array(part) for part in zip(*maps, strict=True))
     evs = np.where(c44 > 1e-12 * c11, STABLE, UNSTABLE)
-    coords = {"lattice": lattices, "combination": [combination_label(p, a) for p, a in combos],
-              "h": h_values, "cell": labels}
+    dims = ("kernel", "lattice", "combination", "h")
     ds = xr.Dataset(
-        {"zero_modes": (("lattice", "combination", "h", "cell"), zero),
-         "ld_verdict": (("lattice", "combination", "h", "cell"), ldv),
-         "C44": (("lattice", "combination", "h"), c44),
-         "elastic_verdict": (("lattice", "combination", "h"), evs),
+        {"zero_modes": ((*dims, "cell"), zero),
+         "ld_verdict": ((*dims, "cell"), ldv),
+         "C44": (dims, c44),
+         "elastic_verdict": (dims, evs),
          "potential": ("combination", [p for p, _ in combos]),
          "a_curv": ("combination", [a for _, a in combos])},
-        coords=coords)
+        coords={"kernel": list(smap.kernels), "lattice": lattices,
+                "combination": [combination_label(p, a) for p, a in combos], "h": h_values,
+                "cell": labels})
     _describe(ds)
+    ds.attrs.update(lattice_dynamics.cell_attributes(smap.cells),
+                    a_rho=float(smap.coefficients.rho),
+                    a_grad=float(smap.coefficients.grad), mass=float(smap.mass))
     return ds
 
 
@@ -148,29 +158,48 @@ def _describe(ds):
         ds["h"].attrs.update(long_name="range of the weight function", units="l")
 
 
-def md_scene(template, point, cells, seed):
-    """The MD scene of one map point: the template scene with the point's lattice and terms
-    (a_ρ, a_∇ of the template, the point's a_c), `cells` and `seed`."""
-    c = template.coefficients
-    return template.with_(lattice=point.lattice, cells=tuple(cells), seed=int(seed),
-                          coefficients=Coefficients(c.rho, c.grad,
-                                                    point.a_curv).switched(point.potential))
+def md_scenes(smap, point):
+    """The MD runs of one map point, a Scene per seed: the point's lattice, cell and terms
+    (the map's a_ρ, a_∇, the point's a_c), the MD kernel and h, the map's mass, the
+    stress-free start, and the MD run's integration."""
+    md, run = smap.md, smap.md.run
+    c = smap.coefficients
+    return [Scene(lattice=point.lattice, cells=tuple(smap.cells[point.cell][point.lattice]),
+                  kernel=md.kernel, h=md.h, mass=smap.mass,
+                  coefficients=Coefficients(c.rho, c.grad, point.a_curv).switched(point.potential),
+                  rho0=None, integrator=run.integrator, dt=run.dt, steps=run.steps,
+                  stride=run.stride, seed=seed, displacement_rms=run.displacement_rms,
+                  skin=run.skin)
+            for seed in md.seeds]
 
 
-def md_point(point, md, cells, threshold, *, log=None, progress=None):
+def run_attributes(scenes):
+    """What the runs of an MD point were, for its attributes: their common parameters (the
+    coefficients as the runs had them, the terms of the point's potential switched on), the
+    seeds, and the box's admitted zone-boundary points."""
+    first = scenes[0]
+    c = first.coefficients
+    return {"kernel": first.kernel, "h": float(first.h), "mass": float(first.mass),
+            "a_rho": float(c.rho), "a_grad": float(c.grad), "a_curv": float(c.curv),
+            "cells": "x".join(map(str, first.cells)),
+            "admits": lattice_dynamics.admitted_words(first.lattice, first.cells),
+            "seeds": [int(s.seed) for s in scenes], "integrator": first.integrator,
+            "dt": float(first.dt), "steps": int(first.steps),
+            "displacement_rms": float(first.displacement_rms), "skin": float(first.skin)}
+
+
+def md_point(point, scenes, threshold, *, log=None, progress=None):
     """Dataset over seed: melting_time, max_energy_error and blow_up_step of the MD runs of a
-    map point (`md`: the map's MD settings; each run stops once melted), with md_verdict.
-    A run that blows up is recorded (its step, an infinite energy error: an unstable
-    integration, no verdict on the lattice), not raised.  progress(seed, scene), if given,
-    makes the `log` callback of each run."""
-    lattice, potential, template = point.lattice, point.potential, md.scene
+    map point (`scenes`: one per seed, see `md_scenes`; each run stops once melted), with
+    md_verdict and the runs' parameters.  A run that blows up is recorded (its step, an
+    infinite energy error: an unstable integration, no verdict on the lattice), not raised.
+    progress(seed, scene), if given, makes the `log` callback of each run."""
     times, errors, blew_up = [], [], []
-    for seed in md.seeds:
-        scene = md_scene(template, point, cells, seed)
+    for scene in scenes:
         try:
-            ds = scenes.run(f"map_{lattice}_{potential}", scene, [threshold],
-                            stop_threshold=threshold, keep_positions=False,
-                            log=None if progress is None else progress(seed, scene))
+            ds = run(f"map_{point.lattice}_{point.potential}", scene, [threshold],
+                     stop_threshold=threshold, keep_positions=False,
+                     log=None if progress is None else progress(scene.seed, scene))
             times.append(float(ds.melting_time[0]))
             errors.append(float(np.abs(ds.energy_error).max()))
             blew_up.append(0)
@@ -179,28 +208,32 @@ def md_point(point, md, cells, threshold, *, log=None, progress=None):
             errors.append(float("inf"))
             blew_up.append(int(err.step))
         if log is not None:
-            log(seed, times[-1], errors[-1], blew_up[-1])
-    duration = template.duration
+            log(scene.seed, times[-1], errors[-1], blew_up[-1])
+    duration = scenes[0].duration
     out = xr.Dataset({"melting_time": ("seed", times), "max_energy_error": ("seed", errors),
                       "blow_up_step": ("seed", blew_up)},
-                     coords={"seed": list(md.seeds)})
-    out["blow_up_step"].attrs.update(long_name="step at which the run blew up (0: it did not)",
-                                     units="1")
-    out["melting_time"].attrs.update(long_name="first time rms_bond_change >= threshold b "
-                                     "(NaN: never within the run)", units="t")
-    out["max_energy_error"].attrs.update(long_name="largest |E - E0|/|E0| of the run",
-                                         units="1")
-    out.attrs.update(lattice=lattice, potential=potential, a_curv=float(point.a_curv),
-                     cell_label=point.cell, cells=f"{cells[0]}x{cells[1]}",
+                     coords={"seed": [s.seed for s in scenes]})
+    io.describe(out, {
+        "blow_up_step": ("step at which the run blew up (0: it did not)", "1"),
+        "melting_time": ("first time rms_bond_change >= threshold b (NaN: never within the "
+                         "run)", "t"),
+        "max_energy_error": ("largest |E - E0|/|E0| of the run", "1"),
+    })
+    out.attrs.update(run_attributes(scenes), lattice=point.lattice, potential=point.potential,
+                     a_curv=float(point.a_curv), cell_label=point.cell,
                      threshold=float(threshold), duration=float(duration),
-                     displacement_rms=float(template.displacement_rms),
                      md_verdict=int(md_verdict(times, errors, duration)))
     return out
 
 
-def combine(theory, md_points, h_md):
-    """Add the MD verdicts (lattice, combination, cell) at h_md to the theory map, with the
-    rms of the MD runs' initial displacements."""
+MD_ATTRIBUTES = ("kernel", "h", "mass", "seeds", "integrator", "dt", "steps",
+                 "displacement_rms", "skin")  # common to every MD point of a map
+
+
+def combine(theory, md_points):
+    """Add the MD verdicts (lattice, combination, cell) to the theory map, with the
+    parameters the MD runs had (md_kernel, md_h, md_seeds, …, from the points themselves;
+    the same for every point by construction, see `md_scenes`)."""
     shape = (theory.sizes["lattice"], theory.sizes["combination"], theory.sizes["cell"])
     verdict = np.full(shape, NOT_RUN, dtype=np.int64)
     melted = np.full(shape, np.nan)
@@ -220,7 +253,9 @@ def combine(theory, md_points, h_md):
     out["melted_fraction"] = (dims, melted)
     out["max_energy_error"] = (dims, energy)
     _describe(out)
-    out.attrs["md_h"] = float(h_md)
-    out.attrs["md_displacement_rms"] = float(md_points[0].attrs["displacement_rms"]
-                                             if md_points else np.nan)
+    for name in MD_ATTRIBUTES if md_points else ():
+        values = {str(ds.attrs[name]) for ds in md_points}
+        if len(values) > 1:
+            raise ValueError(f"the map's MD points differ in {name}: {sorted(values)}")
+        out.attrs[f"md_{name}"] = md_points[0].attrs[name]
     return out

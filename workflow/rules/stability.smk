@@ -13,7 +13,7 @@ rule stability_theory:
     conda:
         "../envs/spamcore.yaml"
     params:
-        args={"smap": STUDY.stability_map, "kernel": STUDY.lattice_dynamics.kernel},
+        args={"smap": STUDY.stability_map.theory()},
     script:
         "../scripts/stability_theory.py"
 
@@ -34,10 +34,7 @@ rule stability_md:
     params:
         args=lambda w: {
             "point": MAP_POINTS[w.point],
-            "md": STUDY.stability_map.md,
-            "cells": STUDY.stability_map.cells[MAP_POINTS[w.point].cell][
-                MAP_POINTS[w.point].lattice
-            ],
+            "scenes": stability.md_scenes(STUDY.stability_map, MAP_POINTS[w.point]),
             "threshold": STUDY.melting.threshold,
         },
     script:
@@ -57,11 +54,5 @@ rule stability_map:
         benchmark_path("stability_map")
     conda:
         "../envs/spamcore.yaml"
-    params:
-        args={
-            "h_md": (
-                STUDY.stability_map.md.h if STUDY.stability_map.md else float("nan")
-            )
-        },
     script:
         "../scripts/stability_map.py"

@@ -14,10 +14,9 @@ def seed_done(seed, melting_time, error, blew_up):
              f", blew up at step {blew_up}" if blew_up else "")
 
 
-ds = stability.md_point(point, args["md"], args["cells"], args["threshold"], log=seed_done,
+ds = stability.md_point(point, args["scenes"], args["threshold"], log=seed_done,
                         progress=lambda seed, scene: dynamics.progress_log(
-                            log, f"{point.lattice}/{point.potential}/seed {seed}", scene.steps,
-                            scene.dt))
+                            log, f"{point.name}/seed {seed}", scene.steps, scene.dt))
 jobs.save_dataset(ds, snakemake.output[0], args, snakemake.rule)
 log.info("verdict %s -> %s", stability.VERDICT_LABELS[ds.attrs["md_verdict"]],
          snakemake.output[0])
