@@ -143,6 +143,8 @@ def test_progress_is_reported_every_tenth_even_with_a_long_stride():
     assert dynamics.progress_chunk(100, 40000) == 100
     assert dynamics.progress_chunk(400, 400) == 40
     assert dynamics.progress_chunk(7, 20) == 1
+    # and about every second of work, however long the stride: 10 000 particles, 100 steps
+    assert dynamics.progress_chunk(10_000, 2_000_000, particles=10_000) == 100
     s, pot = _scene()
     calls = []
     traj = dynamics.simulate(s, pot, "rk4", 0.05, 400, 200,
@@ -153,3 +155,21 @@ def test_progress_is_reported_every_tenth_even_with_a_long_stride():
     assert list(traj.times / 0.05) == [0, 200, 400]
     reference = dynamics.simulate(s, pot, "rk4", 0.05, 400, 200)
     np.testing.assert_array_equal(traj.positions, reference.positions)
+
+
+def test_a_long_run_logs_by_time_as_well_as_by_tenths(monkeypatch):
+    """Every tenth of the run, and whenever LOG_SECONDS have passed since the last line, so
+    that a long run's first line comes within the first minute."""
+    from conftest import typed_scene
+
+    from spamcore.studies import scenes
+
+    lines = []
+    scenes.run("s", typed_scene(steps=400, stride=40), [1.0],
+               log=lambda done, frames: lines.append(done))
+    assert lines == list(range(40, 401, 40))  # callbacks every 40 steps: a line a tenth
+    monkeypatch.setattr(scenes, "LOG_SECONDS", 0.0)
+    lines.clear()
+    scenes.run("s", typed_scene(steps=400, stride=100), [1.0],
+               log=lambda done, frames: lines.append(done))
+    assert lines == list(range(25, 401, 25))  # callbacks every 25 steps: each one, by time

@@ -9,6 +9,7 @@ import subprocess
 import sys
 import threading
 import time
+from pathlib import Path
 
 import pytest
 import xarray as xr
@@ -184,6 +185,47 @@ def test_yaml_syntax_error_is_refused_naming_the_line(workdir):
     assert not (workdir / "results").exists()
 
 
+def test_an_overlay_with_a_key_given_twice_is_refused_naming_its_file_and_line(workdir):
+    overlay = workdir / "overlay.yaml"
+    overlay.write_text("scenes:\n  fig4:\n    dt: 0.05\n    dt: 0.1\n")
+    line = _refusal(snakemake(workdir, "--dry-run", "--configfile", str(overlay), check=False))
+    assert f"'{overlay}' line 4, column 5: not valid YAML (the key 'dt' is given twice)" in line
+    assert not (workdir / "results").exists()
+
+
+def test_an_overlay_that_is_no_mapping_stops_snakemake_before_any_job(workdir):
+    """Snakemake reads --configfile files before the workflow runs and refuses these itself,
+    with its own message (which names no file)."""
+    for text in ("", "- 1\n", "scenes: [1, 2\n"):
+        overlay = workdir / "overlay.yaml"
+        overlay.write_text(text)
+        result = snakemake(workdir, "--dry-run", "--configfile", str(overlay), check=False)
+        assert result.returncode != 0 and "Config file" in result.stdout + result.stderr
+    assert not (workdir / "results").exists()
+
+
+def test_a_job_that_would_take_hours_is_warned_of_at_start_up(workdir):
+    config = copy.deepcopy(TINY_CONFIG)
+    config["scenes"]["fig5_long"]["steps"] = 400_000_000
+    write_config(workdir, config)
+    result = snakemake(workdir, "--dry-run")
+    warnings = [ln for ln in result.stderr.splitlines() if ln.startswith("warning: job")]
+    assert len(warnings) == 2, result.stderr  # the scene and its one replica
+    assert all("h on this machine" in ln for ln in warnings)
+
+
+def test_no_rule_writes_outside_results_and_logs(tiny_run):
+    written = {p.relative_to(tiny_run).parts[0] for p in tiny_run.rglob("*") if p.is_file()
+               and "__pycache__" not in p.parts}
+    assert written <= {"Snakefile", "workflow", "config", "profiles", "spamcore", "results",
+                       "logs", ".snakemake"}
+    copied = {p.relative_to(tiny_run) for top in ("workflow", "config", "profiles", "spamcore")
+              for p in (tiny_run / top).rglob("*") if p.is_file() and "__pycache__" not in p.parts}
+    source = {p.relative_to(ROOT) for top in ("workflow", "config", "profiles", "spamcore")
+              for p in (ROOT / top).rglob("*") if p.is_file() and "__pycache__" not in p.parts}
+    assert copied <= source | {Path("config/config.yaml")}
+
+
 def test_missing_config_file_is_refused(workdir):
     (workdir / "config/config.yaml").unlink()
     line = _refusal(snakemake(workdir, "--dry-run", check=False))
@@ -261,9 +303,20 @@ def test_an_interrupted_scene_leaves_no_output_and_is_redone(workdir, sig):
     assert re.findall(r"^\s+output: (.*)$", out, re.M) == [target]
 
 
-def test_a_rerun_elsewhere_gives_bitwise_identical_datasets(tiny_run, workdir):
+def _statuses(work):
+    return {(path.stem, c["id"]): c["status"]
+            for path in sorted((work / "results/reports").glob("*.json"))
+            for c in json.loads(path.read_text())["claims"]}
+
+
+def test_a_rerun_elsewhere_gives_bitwise_identical_datasets_and_the_same_claims(tiny_run,
+                                                                                  workdir):
+    """A second run of the tiny study: the same data, and every claim with the same status
+    (none depends on the wall-clock measurements, which differ)."""
     snakemake(workdir)
     assert assert_same_datasets(tiny_run, workdir) > 30
+    first, second = _statuses(tiny_run), _statuses(workdir)
+    assert len(first) > 50 and first == second
 
 
 PROVENANCE = ("spamcore_version", "git_commit", "git_dirty", "config", "snakemake_rule")

@@ -123,7 +123,7 @@ def simulate(system, potential, integrator, dt, steps, stride, *, skin=None, blo
 
     frames = [(0, pos.copy(), vel.copy(), kinetic, energies)]
     rebuilds, status, failed = 1, integrators.OK, None
-    chunk = stride if progress is None else progress_chunk(stride, steps)
+    chunk = stride if progress is None else progress_chunk(stride, steps, len(masses))
     for done in range(chunk, steps + 1, chunk):
         status, n, ii, jj, energies, kinetic, nb = integrators.advance(
             pos, vel, force, masses, box, kid, h, coeffs, rho0, integ, float(dt), chunk,
@@ -147,10 +147,15 @@ def simulate(system, potential, integrator, dt, steps, stride, *, skin=None, blo
     return traj
 
 
-def progress_chunk(stride, steps, parts=10):
+PROGRESS_WORK = 1_000_000  # particle-steps between progress calls: about a second
+
+
+def progress_chunk(stride, steps, particles=1, parts=10):
     """Steps between progress calls: the largest divisor of stride that is at most
-    steps / parts, so that progress is reported at least every 1/parts of the run."""
-    limit = max(1, steps // parts)
+    steps / parts and PROGRESS_WORK / particles, so that progress is reported at least every
+    1/parts of the run and about every second of work (a callback can stop the run, or log
+    within the first minute however long the stride)."""
+    limit = max(1, min(steps // parts, PROGRESS_WORK // max(1, particles)))
     return max(d for d in range(1, min(stride, limit) + 1) if stride % d == 0)
 
 

@@ -1,5 +1,7 @@
 """MD scenes: a named `config.Scene` → a perturbed lattice run → an xarray Dataset."""
 
+import time
+
 import numpy as np
 import xarray as xr
 
@@ -35,8 +37,13 @@ def build(scene):
     return start, dynamics.DensityPotential(scene.kernel, scene.h, scene.coefficients, rho0)
 
 
+LOG_SECONDS = 30.0  # a progress line at least this often, whatever the fraction done
+
+
 class MeltingMonitor:
-    """Progress callback: logs, and optionally stops once δb ≥ stop_threshold × b."""
+    """Progress callback: logs every tenth of the run and at least every LOG_SECONDS (so a
+    long run's first line comes within the first minute), and optionally stops once
+    δb ≥ stop_threshold × b."""
 
     def __init__(self, scene, start, stop_threshold=None, log=None, every=0.1):
         self.scene, self.start, self.log = scene, start, log
@@ -45,10 +52,13 @@ class MeltingMonitor:
         self.stop_threshold = stop_threshold
         self.every = max(1, int(round(every * scene.steps)))
         self.next_log = self.every
+        self.logged = time.monotonic()
 
     def __call__(self, done, frames):
-        if self.log is not None and done >= self.next_log:
-            self.next_log += self.every
+        now = time.monotonic()
+        if self.log is not None and (done >= self.next_log or now - self.logged >= LOG_SECONDS):
+            self.next_log = (done // self.every + 1) * self.every
+            self.logged = now
             self.log(done, frames)
         if self.stop_threshold is None:
             return False

@@ -10,7 +10,7 @@ from spamcore import config as study_config
 from spamcore import sources
 from spamcore.report.figures import figures
 from spamcore.report.tables import Caption, Outcome
-from spamcore.studies import stability
+from spamcore.studies import estimates, stability
 
 ROOT = Path(workflow.basedir)
 CONFIG_FILE = "config/config.yaml"
@@ -31,12 +31,21 @@ refused(lambda: study_config.read_yaml(CONFIG_FILE))
 configfile: CONFIG_FILE
 
 
+# --configfile overlays: Snakemake itself refuses one that is not a YAML mapping (with its own
+# message, before this file runs); the rest (a key given twice, ...) is refused here, by name.
+for overlay in workflow.config_settings.configfiles:
+    refused(lambda: study_config.read_yaml(overlay))
 STUDY = refused(lambda: study_config.study(config, study_config.read_yaml(SCHEMA)))
 FIGURES = figures(STUDY)
 PLOTTED = [name for name, f in FIGURES.items() if f.plot]
 VALIDATED = [name for name, f in FIGURES.items() if f.claims]
 MAP_POINTS = {p.name: p for p in stability.md_points(STUDY.stability_map)}
 REPLICAS = STUDY.melting.replicas
+for line in estimates.warnings(
+    STUDY,
+    {n: stability.md_scenes(STUDY.stability_map, p) for n, p in MAP_POINTS.items()},
+):
+    print(line, file=sys.stderr)
 
 
 def code(script, *modules):
