@@ -15,7 +15,9 @@ KERNELS = list(kernels.KERNELS)
 @pytest.mark.parametrize("kernel", KERNELS)
 @pytest.mark.parametrize("h", [0.7, 2.0, 3.0, 5.0])
 def test_normalised(kernel, h):
-    value, _ = quad(lambda r: 2 * np.pi * r * kernels.weight(kernel, r, h), 0, h, epsrel=1e-13)
+    knots = [h * q for q in kernels.kernel(kernel).knots]
+    value, _ = quad(lambda r: 2 * np.pi * r * kernels.weight(kernel, r, h), 0, h, epsrel=1e-13,
+                    points=knots or None)
     assert value == pytest.approx(1.0, abs=1e-12)
 
 
@@ -30,8 +32,9 @@ def test_zero_beyond_range(kernel):
 @pytest.mark.parametrize("order", [1, 2, 3])
 def test_derivatives_match_finite_differences(kernel, order):
     h, eps = 3.0, 1e-5
-    r = np.concatenate([np.linspace(1e-3, 0.1, 5), np.linspace(0.3, 2.7, 9),
-                        np.linspace(2.9, h - 2e-5, 5)])  # near 0, inside, near h
+    r = np.concatenate([np.linspace(1e-3, 0.1, 5), np.linspace(0.31, 2.71, 9),
+                        np.linspace(2.9, h - 2e-5, 5)])  # near 0, inside (off the
+    # B-splines' knots at h/3, h/2, 2h/3, where w‴ may jump), near h
     lower = kernels.weight(kernel, r - eps, h, order - 1)
     upper = kernels.weight(kernel, r + eps, h, order - 1)
     fd = (upper - lower) / (2 * eps)

@@ -1,10 +1,34 @@
 """Two-dimensional smooth-particle weight functions w(r) with range h: one registry entry each.
 
-Every weight function is normalised, ∫_0^h 2πr w(r) dr = 1, and vanishes for r ≥ h.  With
-q = r/h:
+Every weight function is normalised, ∫_0^h 2πr w(r) dr = 1, and vanishes for r ≥ h (h is
+the support radius throughout, also for the B-splines, whose textbook smoothing length is
+h/2 or h/3).  With q = r/h and p = 1 − q:
 
-* `lucy`:    w = 5/(πh²) (1−q)³ (1+3q)        (two continuous derivatives at r = h)
-* `smooth`:  w = 7/(πh²) (1−q)⁴ (1+4q)        (three continuous derivatives at r = h)
+* `lucy`:        w = 5/(πh²) p³(1 + 3q)                      C2
+* `smooth`:      w = 7/(πh²) p⁴(1 + 4q)                      C2 (C3 at r = h)
+* `m4`:          w = 40/(7πh²) {1 − 6q² + 6q³ (q < ½); 2p³}  C2, w‴ jumps at q = ½ and 1
+* `m6`:          w = 63/(478πh²) [243p⁵ − 6(2 − 3q)₊⁵ + 15(1 − 3q)₊⁵]   C4
+* `wendland_c4`: w = 9/(πh²) p⁶(1 + 6q + 35q²/3)             C4
+* `wendland_c6`: w = 78/(7πh²) p⁸(1 + 8q + 25q² + 32q³)      C6
+
+Which members of the family the paper's two functions are.  Wendland's compactly
+supported functions ψ_{ℓ,k}(q) = I^k (1 − q)₊^ℓ (I f(q) = ∫_q^1 t f(t) dt) are polynomials
+of degree ℓ + 2k on [0, 1], are C^{2k} as radial functions, and are positive definite in
+R^d — their d-dimensional Fourier transform is positive — exactly when ℓ ≥ ⌊d/2⌋ + k + 1
+(Wendland 1995).  For k = 1: I(1 − t)^ℓ = (1 − q)^{ℓ+1}(1 + (ℓ + 1)q)/((ℓ + 1)(ℓ + 2)), so
+
+* Lucy's p³(1 + 3q) is ψ_{2,1}: C2, positive definite in d = 1 only (2 ≥ ⌊d/2⌋ + 2).
+  In two dimensions its transform goes negative — it is the 1D Wendland C2 function.
+* the smoother p⁴(1 + 4q) is ψ_{3,1}: C2, positive definite for d ≤ 3 — the 2D/3D Wendland
+  C2 function of Dehnen & Aly (2012).  (Its w‴ is continuous at r = h, fig9's point, but
+  not at r = 0, where w has a q³ term.)
+
+Likewise `wendland_c4` is ψ_{4,2} and `wendland_c6` ψ_{5,3}, positive definite for d ≤ 3.
+The B-splines M4 and M6 (Schoenberg) are piecewise polynomials whose 1D transforms are
+sinc⁴ and sinc⁶ ≥ 0, but as radial functions in 2D their transforms change sign
+(`spamcore.theory.transforms`).  `continuity` below counts the derivatives continuous at
+r = h (the crossings of fig9's energy study); the B-splines are also only C2 (M4) and C4
+(M6) at their inner knots.
 
 A `Kernel` holds its numba function (w, w′, w″, w‴) of (r, h), its integrated Einstein
 constant, its continuity and its label and colour for figures.  To add a weight function,
@@ -62,11 +86,103 @@ def smooth(r, h):
     )
 
 
+@njit(cache=True)
+def m4(r, h):
+    """The cubic B-spline M4 with support h and its first three r-derivatives.
+
+    c = 40/(7πh²); q < ½: w = c(1 − 6q² + 6q³), w′ = 6c/h q(3q − 2), w″ = 12c/h²(3q − 1),
+    w‴ = 36c/h³; ½ ≤ q < 1: w = 2cp³, w′ = −6c/h p², w″ = 12c/h² p, w‴ = −12c/h³.
+    """
+    ih = 1.0 / h
+    q = r * ih
+    if q >= 1.0:
+        return 0.0, 0.0, 0.0, 0.0
+    c = 40.0 / 7.0 * ih * ih / np.pi
+    if q < 0.5:
+        return (c * (1.0 + q * q * (6.0 * q - 6.0)),
+                6.0 * c * ih * q * (3.0 * q - 2.0),
+                12.0 * c * ih * ih * (3.0 * q - 1.0),
+                36.0 * c * ih * ih * ih)
+    p = 1.0 - q
+    return 2.0 * c * p * p * p, -6.0 * c * ih * p * p, 12.0 * c * ih * ih * p, -12.0 * c * ih ** 3
+
+
+@njit(cache=True)
+def m6(r, h):
+    """The quintic B-spline M6 with support h and its first three r-derivatives.
+
+    c = 63/(478πh²), a = 1 − q, b = (2 − 3q)₊, e = (1 − 3q)₊: w = c(243a⁵ − 6b⁵ + 15e⁵),
+    w′ = c/h(−1215a⁴ + 90b⁴ − 225e⁴), w″ = c/h²(4860a³ − 1080b³ + 2700e³),
+    w‴ = c/h³(−14580a² + 9720b² − 24300e²).
+    """
+    ih = 1.0 / h
+    q = r * ih
+    if q >= 1.0:
+        return 0.0, 0.0, 0.0, 0.0
+    c = 63.0 / 478.0 * ih * ih / np.pi
+    a = 1.0 - q
+    b = max(2.0 - 3.0 * q, 0.0)
+    e = max(1.0 - 3.0 * q, 0.0)
+    a2, b2, e2 = a * a, b * b, e * e
+    return (
+        c * (243.0 * a2 * a2 * a - 6.0 * b2 * b2 * b + 15.0 * e2 * e2 * e),
+        c * ih * (-1215.0 * a2 * a2 + 90.0 * b2 * b2 - 225.0 * e2 * e2),
+        c * ih * ih * (4860.0 * a2 * a - 1080.0 * b2 * b + 2700.0 * e2 * e),
+        c * ih * ih * ih * (-14580.0 * a2 + 9720.0 * b2 - 24300.0 * e2),
+    )
+
+
+@njit(cache=True)
+def wendland_c4(r, h):
+    """Wendland's C4 function for 2D (ψ_{4,2}) and its first three r-derivatives.
+
+    c = 9/(πh²): w = c p⁶(1 + 6q + 35q²/3), w′ = −56c/(3h) q(1 + 5q)p⁵,
+    w″ = −56c/(3h²)(1 + 4q − 35q²)p⁴, w‴ = 560c/h³ q(3 − 7q)p³.
+    """
+    ih = 1.0 / h
+    q = r * ih
+    if q >= 1.0:
+        return 0.0, 0.0, 0.0, 0.0
+    p = 1.0 - q
+    p3 = p * p * p
+    c = 9.0 * ih * ih / np.pi
+    return (
+        c * p3 * p3 * (1.0 + q * (6.0 + q * 35.0 / 3.0)),
+        -56.0 / 3.0 * c * ih * q * (1.0 + 5.0 * q) * p3 * p * p,
+        -56.0 / 3.0 * c * ih * ih * (1.0 + q * (4.0 - 35.0 * q)) * p3 * p,
+        560.0 * c * ih * ih * ih * q * (3.0 - 7.0 * q) * p3,
+    )
+
+
+@njit(cache=True)
+def wendland_c6(r, h):
+    """Wendland's C6 function for 2D (ψ_{5,3}) and its first three r-derivatives.
+
+    c = 78/(7πh²): w = c p⁸(1 + 8q + 25q² + 32q³), w′ = −22c/h q(1 + 7q + 16q²)p⁷,
+    w″ = −22c/h²(1 + 6q − 15q² − 160q³)p⁶, w‴ = 1584c/h³ q(1 + 5q − 20q²)p⁵.
+    """
+    ih = 1.0 / h
+    q = r * ih
+    if q >= 1.0:
+        return 0.0, 0.0, 0.0, 0.0
+    p = 1.0 - q
+    p2 = p * p
+    p5 = p2 * p2 * p
+    c = 78.0 / 7.0 * ih * ih / np.pi
+    return (
+        c * p5 * p2 * p * (1.0 + q * (8.0 + q * (25.0 + 32.0 * q))),
+        -22.0 * c * ih * q * (1.0 + q * (7.0 + 16.0 * q)) * p5 * p2,
+        -22.0 * c * ih * ih * (1.0 + q * (6.0 - q * (15.0 + 160.0 * q))) * p5 * p,
+        1584.0 * c * ih * ih * ih * q * (1.0 + q * (5.0 - 20.0 * q)) * p5,
+    )
+
+
 @dataclass(frozen=True)
 class Kernel:
     """A weight function: its numba (w, w′, w″, w‴)(r, h), κ πh⁴ of the integrated Einstein
     estimate (see `integrated_einstein_constant`), the number of its derivatives that are
-    continuous at r = h, and its label, colour and line style in figures."""
+    continuous at r = h, its label, colour and line style in figures, and the knots q = r/h
+    inside (0, 1) where its polynomial pieces meet (for quadratures)."""
 
     name: str
     function: object
@@ -75,6 +191,7 @@ class Kernel:
     label: str
     colour: str
     linestyle: str
+    knots: tuple = ()
     id: int = -1  # set by the registry: the kernel's number in numba code
 
 
@@ -83,6 +200,15 @@ KERNELS = numbered(
            label="Lucy's weight function", colour="tab:red", linestyle="-"),
     Kernel("smooth", smooth, einstein_integral=70.0 / 3.0, continuity=3,
            label="smoother weight function", colour="tab:blue", linestyle=":"),
+    Kernel("m4", m4, einstein_integral=120.0 / 7.0, continuity=2,
+           label="cubic B-spline M4", colour="tab:green", linestyle="--", knots=(0.5,)),
+    Kernel("m6", m6, einstein_integral=8955765.0 / 228484.0, continuity=4,
+           label="quintic B-spline M6", colour="tab:purple", linestyle="-.",
+           knots=(1.0 / 3.0, 2.0 / 3.0)),
+    Kernel("wendland_c4", wendland_c4, einstein_integral=5796.0 / 143.0, continuity=5,
+           label="Wendland C4", colour="tab:orange", linestyle="--"),
+    Kernel("wendland_c6", wendland_c6, einstein_integral=4974684.0 / 79135.0, continuity=7,
+           label="Wendland C6", colour="tab:brown", linestyle="-."),
 )
 
 

@@ -133,6 +133,7 @@ def sweep(kernel_names, lattice_names, h_values, mass=1.0):
 
 def einstein_constant_quadrature(kernel, h):
     """π ∫_0^h w′(r)² r dr by adaptive quadrature (checks `integrated_einstein_constant`)."""
+    knots = [h * q for q in kernels.kernel(kernel).knots]
     value, _ = quad(lambda r: np.pi * kernels.weight(kernel, r, h, 1) ** 2 * r, 0.0, h,
-                    epsabs=0.0, epsrel=1e-13)
+                    epsabs=0.0, epsrel=1e-13, points=knots or None)
     return value
