@@ -214,3 +214,11 @@ free_surfaces:
     a_grad: 1.0
     radii: [9.0, 12.0, 18.0, 24.0, 30.0]
     margin: 8.0
+
+# The weight functions' 2D Fourier transforms (fig15): a kernel whose transform turns negative
+# at a wavevector the lattice's density modes reach can pair (Dehnen & Aly 2012).
+kernel_transforms:
+  kernels: [lucy, smooth, m4, m6, wendland_c4, wendland_c6]
+  kh_max: 60.0      # beyond the shortest reciprocal vectors |G| h of every lattice at h = 5
+  count: 1201       # steps of 0.05 in kh
+  h: 3.0            # the study's range: |G| h marked for each lattice

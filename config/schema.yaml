@@ -342,6 +342,33 @@ properties:
             uniqueItems: true
             items: {type: number, exclusiveMinimum: 0}
           margin: {type: number, exclusiveMinimum: 0}
+  kernel_transforms:
+    description: the weight functions' 2D Fourier transforms (fig15)
+    type: object
+    additionalProperties: false
+    required: [kernels]
+    properties:
+      kernels:
+        description: weight functions to transform
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {$ref: "#/$defs/kernel"}
+      kh_max:
+        description: largest kh of the transforms
+        type: number
+        exclusiveMinimum: 0
+        default: 60.0
+      count:
+        description: evenly spaced kh values from 0 to kh_max
+        type: integer
+        minimum: 2
+        default: 1201
+      h:
+        description: the range h at which each lattice's reciprocal vectors |G| are marked (kh = |G|h)
+        type: number
+        exclusiveMinimum: 0
+        default: 3.0
   lattice_dynamics:
     description: lattice dynamics (Hessian, phonons) and elastic constants of perfect lattices
     type: object

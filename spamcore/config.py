@@ -286,6 +286,17 @@ class FreeSurfaces:
 
 
 @dataclass(frozen=True, kw_only=True)
+class KernelTransforms:
+    """fig15: the weight functions' 2D Fourier transforms over kh, with each lattice's
+    shortest reciprocal vectors marked at the range h."""
+
+    kernels: tuple[str, ...]
+    kh_max: float
+    count: int
+    h: float
+
+
+@dataclass(frozen=True, kw_only=True)
 class Study:
     """The whole configuration; an optional section is None when the config leaves it out."""
 
@@ -299,6 +310,7 @@ class Study:
     accuracy_vs_cost: AccuracyVsCost | None = None
     lattice_sum_convergence: Convergence | None = None
     free_surfaces: FreeSurfaces | None = None
+    kernel_transforms: KernelTransforms | None = None
 
     def replica(self, scene, cells, seed):
         """A replica run: the scene with other cells and another seed."""

@@ -92,6 +92,8 @@ TINY_CONFIG = {
         "laplace": {"lattice": "triangular", "kernel": "smooth", "h": 3.0, "a_grad": 1.0,
                     "radii": [6.0, 8.0], "margin": 6.0},
     },
+    "kernel_transforms": {"kernels": ["lucy", "smooth", "m4", "wendland_c4"], "kh_max": 30.0,
+                          "count": 301, "h": 3.0},
     "melting": {
         "threshold": 1.0,
         "report_thresholds": [0.1, 0.5, 1.0],

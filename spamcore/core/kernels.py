@@ -182,7 +182,8 @@ class Kernel:
     """A weight function: its numba (w, w′, w″, w‴)(r, h), κ πh⁴ of the integrated Einstein
     estimate (see `integrated_einstein_constant`), the number of its derivatives that are
     continuous at r = h, its label, colour and line style in figures, and the knots q = r/h
-    inside (0, 1) where its polynomial pieces meet (for quadratures)."""
+    inside (0, 1) where its polynomial pieces meet (for quadratures), and whether theory
+    makes it positive definite in 2D (a positive Fourier transform; None: not known)."""
 
     name: str
     function: object
@@ -192,23 +193,29 @@ class Kernel:
     colour: str
     linestyle: str
     knots: tuple = ()
+    positive_definite: bool | None = None
     id: int = -1  # set by the registry: the kernel's number in numba code
 
 
 KERNELS = numbered(
     Kernel("lucy", lucy, einstein_integral=90.0 / 7.0, continuity=2,
-           label="Lucy's weight function", colour="tab:red", linestyle="-"),
+           label="Lucy's weight function", colour="tab:red", linestyle="-",
+           positive_definite=False),
     Kernel("smooth", smooth, einstein_integral=70.0 / 3.0, continuity=3,
-           label="smoother weight function", colour="tab:blue", linestyle=":"),
+           label="smoother weight function", colour="tab:blue", linestyle=":",
+           positive_definite=True),
     Kernel("m4", m4, einstein_integral=120.0 / 7.0, continuity=2,
-           label="cubic B-spline M4", colour="tab:green", linestyle="--", knots=(0.5,)),
+           label="cubic B-spline M4", colour="tab:green", linestyle="--", knots=(0.5,),
+           positive_definite=False),
     Kernel("m6", m6, einstein_integral=8955765.0 / 228484.0, continuity=4,
            label="quintic B-spline M6", colour="tab:purple", linestyle="-.",
-           knots=(1.0 / 3.0, 2.0 / 3.0)),
+           knots=(1.0 / 3.0, 2.0 / 3.0), positive_definite=False),
     Kernel("wendland_c4", wendland_c4, einstein_integral=5796.0 / 143.0, continuity=5,
-           label="Wendland C4", colour="tab:orange", linestyle="--"),
+           label="Wendland C4", colour="tab:orange", linestyle="--",
+           positive_definite=True),
     Kernel("wendland_c6", wendland_c6, einstein_integral=4974684.0 / 79135.0, continuity=7,
-           label="Wendland C6", colour="tab:brown", linestyle="-."),
+           label="Wendland C6", colour="tab:brown", linestyle="-.",
+           positive_definite=True),
 )
 
 

@@ -30,6 +30,7 @@ LATTICE_DYNAMICS = "Lattice dynamics (Section IV)"
 CURVATURE = "Curvature potential (Section IV)"
 SPEED = "Speed against accuracy"
 SURFACES = "Free surfaces"
+WEIGHT_FUNCTIONS = "Weight functions"
 PAPER_SCENES = ("fig4", "fig5", "fig5_long")  # the scenes of the paper's Figs 4, 5 and text
 FIG8_SCENES = tuple(f"fig8_{lat}{suffix}" for lat in LATTICES for suffix in ("", "_nocurv"))
 
@@ -284,9 +285,27 @@ def _surface_figures(study):
     ]
 
 
+def _kernel_figures(study):
+    transforms = study.kernel_transforms
+    if transforms is None:
+        return []
+    return [Figure(name="fig15_kernel_transforms", category=EXTENSIONS,
+                   subcategory=WEIGHT_FUNCTIONS, data=("kernel_transforms",),
+                   plot="kernels:fig15_kernel_transforms",
+                   claims="kernels:fig15_kernel_transforms",
+                   caption="**Fig. 15 (extension).** The 2D Fourier transforms ŵ(k) = 2π∫ w(r) "
+                           "J₀(kr) r dr of the weight functions against kh (symmetric-log "
+                           "axis, linear within ±1e-4, so that the negative lobes show; dots: "
+                           "where ŵ first turns negative). Dashed: the shortest reciprocal "
+                           "vectors |G| of each lattice at number density 1, at h = "
+                           f"{transforms.h:g}. Dehnen & Aly (2012): where ŵ < 0 at a "
+                           "wavevector the particles' density modes reach, the density "
+                           "potential favours pairs.")]
+
+
 def figures(study):
     """{name: Figure} of every figure and validation table the config makes."""
     entries = [*_lattice_sum_figures(), *_scene_figures(study), *_energy_check(study),
                *_section4_figures(study), *_curvature_figures(study), *_speed_figures(study),
-               *_surface_figures(study)]
+               *_surface_figures(study), *_kernel_figures(study)]
     return {f.name: f for f in entries}
