@@ -33,6 +33,70 @@ def test_hessian_matches_finite_differences_of_forces(lattice, potential, kernel
         np.testing.assert_allclose(hess[:, col], fd, rtol=0, atol=1e-8 * np.abs(hess).max())
 
 
+def _fd_hessian_columns(pot, start, columns, eps=1e-6):
+    """−∂F/∂r_col by central differences of the forces, one column per entry of columns."""
+    sites = start.lattice_sites
+    out = []
+    for col in columns:
+        k, d = divmod(col, 2)
+        pos = sites.copy()
+        pos[k, d] += eps
+        up = pot.energy_and_forces(pos, start.box, start.masses)[1]
+        pos[k, d] -= 2 * eps
+        down = pot.energy_and_forces(pos, start.box, start.masses)[1]
+        out.append(-(up - down).ravel() / (2 * eps))
+    return np.array(out).T
+
+
+@pytest.mark.parametrize("lattice", lattices.LATTICES)
+@pytest.mark.parametrize("potential", ["rho", "rho_grad"])
+@pytest.mark.parametrize("kernel", list(kernels.KERNELS))
+@pytest.mark.parametrize("ratio", [0.85, 1.15])
+def test_hessian_under_pressure_matches_finite_differences(lattice, potential, kernel, ratio):
+    """Away from ρ0 = ρ_s the Hessian gains a_ρ(ρ_s − ρ0) Σ_i ∇∇ρ_i: checked against the
+    forces of the potential at ρ0 = ratio ρ_s (compression below 1, tension above)."""
+    h, cells = 2.6, lattices.cells_for_range(lattice, 2.6)
+    start = system.perturbed_lattice(lattice, cells, 0.0, 0)
+    rho0 = ratio * dynamics.stress_free_rho0(start, kernel, h)
+    co = POTENTIALS[potential]
+    pot = dynamics.DensityPotential(kernel, h, co, rho0)
+    assert np.abs(pot.energy_and_forces(start.lattice_sites, start.box,
+                                        start.masses)[1]).max() < 1e-12  # still at rest
+    hess = lattice_dynamics.hessian(lattice, cells, kernel, h, co, rho0=rho0)
+    assert np.abs(hess - lattice_dynamics.hessian(lattice, cells, kernel, h, co)).max() > 1e-4
+    columns = np.random.default_rng(2).choice(2 * len(start.lattice_sites), 5, replace=False)
+    np.testing.assert_allclose(hess[:, columns], _fd_hessian_columns(pot, start, columns),
+                               rtol=0, atol=1e-8 * np.abs(hess).max())
+
+
+@pytest.mark.parametrize("lattice", lattices.LATTICES)
+def test_dynamical_matrix_under_pressure_folds_to_the_hessian(lattice):
+    cells, rho0 = SMALL[lattice], 0.9
+    k = lattice_dynamics.allowed_wavevectors(lattice, cells)
+    co = POTENTIALS["rho_grad"]
+    dk = lattice_dynamics.dynamical_matrices(lattice, k, "m4", 3.0, co, rho0=rho0)
+    np.testing.assert_allclose(dk, np.conj(np.transpose(dk, (0, 2, 1))), atol=1e-15)
+    hess = lattice_dynamics.hessian(lattice, cells, "m4", 3.0, co, rho0=rho0)
+    np.testing.assert_allclose(np.sort(np.linalg.eigvalsh(dk).ravel()),
+                               np.linalg.eigvalsh(hess), atol=1e-13)
+
+
+def test_stress_term_is_a_pair_potential():
+    """Σ_i ∇∇ρ_i is the Hessian of the pair potential 2m w(r): symmetric, blind to a uniform
+    translation (rows sum to zero per component), S(k = 0) = 0, and its on-site block is
+    Σ_j 2m ∂²w(|x_ij|)/∂x∂x."""
+    lattice, cells, h = "triangular", (6, 4), 3.0
+    pos, box = lattices.positions(lattice, *cells)
+    s = lattice_dynamics.density_sum_hessian(pos, box, "lucy", h)
+    np.testing.assert_allclose(s, s.T, atol=1e-15)
+    np.testing.assert_allclose(s.reshape(-1, len(pos), 2).sum(axis=1), 0.0, atol=1e-13)
+    i, j, d = lattice_dynamics.directed_pairs(pos, box, h)
+    onsite = 2 * lattice_dynamics.pair_hessians(d[i == 0], "lucy", h).sum(axis=0)
+    np.testing.assert_allclose(s[:2, :2], onsite, atol=1e-15)
+    s0 = lattice_dynamics.stress_matrices(lattice, [[0.0, 0.0]], "lucy", h)[0]
+    np.testing.assert_allclose(s0, 0.0, atol=1e-15)
+
+
 @pytest.mark.parametrize("lattice", lattices.LATTICES)
 @pytest.mark.parametrize("potential", list(POTENTIALS))
 def test_dynamical_matrix_is_hermitian_and_folds_to_the_hessian(lattice, potential):

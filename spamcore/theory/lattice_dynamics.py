@@ -19,6 +19,7 @@ import xarray as xr
 from spamcore import io
 from spamcore.core import kernels, lattices, neighbours
 from spamcore.core.potentials import POTENTIALS, Coefficients
+from spamcore.theory import lattice_sums
 
 RESIDUALS = 5  # density, gradient x, gradient y, A, B
 
@@ -42,6 +43,22 @@ def pair_blocks(d, kernel, h, mass=1.0):
     block[..., 3, :] = (ds * c2)[..., None] * e - (2 * s / r * s2)[..., None] * etheta
     block[..., 4, :] = (ds * s2)[..., None] * e + (2 * s / r * c2)[..., None] * etheta
     return mass * block
+
+
+def pair_hessians(d, kernel, h):
+    """∂²w(|x|)/∂x∂x = w″ e eᵀ + (w′/r)(1 − e eᵀ) for separations x (…, 2): (…, 2, 2)."""
+    d = np.asarray(d, dtype=np.float64)
+    r = np.hypot(d[..., 0], d[..., 1])
+    w1, w2 = (kernels.weight(kernel, r, h, n) for n in (1, 2))
+    e = d / r[..., None]
+    t = w1 / r
+    return (t[..., None, None] * np.eye(2)
+            + (w2 - t)[..., None, None] * e[..., :, None] * e[..., None, :])
+
+
+def site_density(lattice, kernel, h, mass=1.0):
+    """ρ_s, the density at every site of the perfect lattice (all sites alike)."""
+    return lattice_sums.lattice_sums(lattice, kernel, h, mass)["density"]
 
 
 def weights(coefficients):
@@ -77,11 +94,27 @@ def jacobian(positions, box, kernel, h, coefficients, mass=1.0):
     return jac.reshape(n * RESIDUALS, 2 * n)
 
 
-def hessian(lattice, cells, kernel, h, coefficients, mass=1.0):
-    """Exact Hessian ∂²Φ/∂r∂r (2N × 2N) of the perfect periodic lattice of `cells`."""
+def density_sum_hessian(positions, box, kernel, h, mass=1.0):
+    """Σ_i ∇∇ρ_i (2N × 2N): the Hessian of Σ_i ρ_i = Σ_{i≠j} m w(r_ij) (every unordered
+    pair twice)."""
+    n = len(positions)
+    i, j, d = directed_pairs(positions, box, h)
+    blocks = 2.0 * mass * pair_hessians(d, kernel, h)  # ordered pairs: each unordered twice
+    out = np.zeros((n, 2, n, 2))
+    np.add.at(out, (i, slice(None), i), blocks)
+    np.add.at(out, (i, slice(None), j), -blocks)
+    return out.reshape(2 * n, 2 * n)
+
+
+def hessian(lattice, cells, kernel, h, coefficients, mass=1.0, rho0=None):
+    """Exact Hessian ∂²Φ/∂r∂r (2N × 2N) of the perfect periodic lattice of `cells`:
+    JᵀJ, plus a_ρ(ρ_s − ρ0) Σ_i ∇∇ρ_i away from the stress-free ρ0 = ρ_s (the residuals
+    ∇ρ_i, A_i, B_i vanish on the perfect lattice whatever ρ0)."""
     pos, box = lattices.positions(lattice, *cells)
     jac = jacobian(pos, box, kernel, h, coefficients, mass)
-    return jac.T @ jac
+    c = stress(lattice, kernel, h, coefficients, rho0, mass)
+    out = jac.T @ jac
+    return out if c == 0.0 else out + c * density_sum_hessian(pos, box, kernel, h, mass)
 
 
 def mode_count(eigenvalues, tolerance=1e-9):
@@ -93,36 +126,73 @@ def mode_count(eigenvalues, tolerance=1e-9):
     return int(zero.sum()), float(nonzero.min()) if nonzero.size else float("nan")
 
 
-def _basis_neighbours(lattice, kernel, h, mass, coefficients):
-    """For each primitive basis site s: neighbour sublattices t, separations r_j − r_s, blocks."""
-    lat = lattices.lattice(lattice)
+def _basis_separations(lattice, h):
+    """For each primitive basis site s: (sublattices t of its neighbours j within h, and the
+    separations r_j − r_s)."""
     cells = lattices.cells_for_range(lattice, h)
     pos, box = lattices.positions(lattice, *cells)
     sub = lattices.sublattices(lattice, *cells)
     i, j, d = directed_pairs(pos, box, h)
     out = []
-    for s in range(len(lat.primitive_basis)):
-        site = int(np.nonzero(sub == s)[0][0])
-        mine = i == site
-        blocks = weighted_blocks(d[mine], kernel, h, coefficients, mass)
-        out.append((sub[j[mine]], -d[mine], blocks))
+    for s in range(len(lattices.lattice(lattice).primitive_basis)):
+        mine = i == int(np.nonzero(sub == s)[0][0])
+        out.append((sub[j[mine]], -d[mine]))
     return out
 
 
-def dynamical_matrices(lattice, kvectors, kernel, h, coefficients, mass=1.0):
-    """D(k) (K, 2nb, 2nb) of the primitive basis at each wavevector (rows of kvectors)."""
-    nb = len(lattices.lattice(lattice).primitive_basis)
-    k = np.atleast_2d(np.asarray(kvectors, dtype=np.float64))
-    jk = np.zeros((len(k), nb, RESIDUALS, nb, 2), dtype=complex)
-    for s, (t, sep, blocks) in enumerate(_basis_neighbours(lattice, kernel, h, mass,
-                                                           coefficients)):
-        jk[:, s, :, s, :] += blocks.sum(axis=0)
+def _bloch_sum(k, separations, per_pair):
+    """(K, nb, a, nb, b): Σ_{j ∈ t} (δ_st − e^{ik·(r_j − r_s)}) X(r_s − r_j) over each basis
+    site s's neighbours, X = per_pair(separations r_s − r_j) of shape (pairs, a, b)."""
+    nb = len(separations)
+    out = None
+    for s, (t, sep) in enumerate(separations):
+        blocks = per_pair(-sep)
+        if out is None:
+            out = np.zeros((len(k), nb, blocks.shape[1], nb, blocks.shape[2]), dtype=complex)
+        out[:, s, :, s, :] += blocks.sum(axis=0)
         phase = np.exp(1j * k @ sep.T)  # (K, pairs)
         for target in range(nb):
             sel = t == target
-            jk[:, s, :, target, :] -= np.einsum("kp,pab->kab", phase[:, sel], blocks[sel])
-    jk = jk.reshape(len(k), nb * RESIDUALS, 2 * nb)
+            out[:, s, :, target, :] -= np.einsum("kp,pab->kab", phase[:, sel], blocks[sel])
+    return out
+
+
+def _flat(blocks):
+    """(K, nb, a, nb, b) → (K, nb a, nb b)."""
+    kk, nb, a, _, b = blocks.shape
+    return blocks.reshape(kk, nb * a, nb * b)
+
+
+def stress_free_matrices(lattice, kvectors, kernel, h, coefficients, mass=1.0):
+    """D(k) = J(k)ᴴ J(k) / m (K, 2nb, 2nb) of the stress-free lattice (ρ0 = ρ_s)."""
+    k = np.atleast_2d(np.asarray(kvectors, dtype=np.float64))
+    jk = _flat(_bloch_sum(k, _basis_separations(lattice, h),
+                          lambda d: weighted_blocks(d, kernel, h, coefficients, mass)))
     return np.einsum("kra,krb->kab", jk.conj(), jk) / mass
+
+
+def stress_matrices(lattice, kvectors, kernel, h, mass=1.0):
+    """S(k) (K, 2nb, 2nb): Σ_i ∇∇ρ_i in Bloch form over m, the Hessian of Σ_i ρ_i =
+    Σ_{i≠j} m w(r_ij), i.e. of the pair potential 2m w(r) (`pair_hessians`)."""
+    k = np.atleast_2d(np.asarray(kvectors, dtype=np.float64))
+    return _flat(_bloch_sum(k, _basis_separations(lattice, h),
+                            lambda d: 2.0 * mass * pair_hessians(d, kernel, h))) / mass
+
+
+def stress(lattice, kernel, h, coefficients, rho0, mass=1.0):
+    """a_ρ (ρ_s − ρ0): the coefficient of Σ_i ∇∇ρ_i in the Hessian (0 for rho0 None, the
+    stress-free ρ0 = ρ_s)."""
+    if rho0 is None:
+        return 0.0
+    return coefficients.rho * (site_density(lattice, kernel, h, mass) - rho0)
+
+
+def dynamical_matrices(lattice, kvectors, kernel, h, coefficients, mass=1.0, rho0=None):
+    """D(k) (K, 2nb, 2nb) of the primitive basis at each wavevector (rows of kvectors):
+    J(k)ᴴJ(k)/m, plus a_ρ(ρ_s − ρ0) S(k) where ρ0 differs from the site density ρ_s."""
+    d = stress_free_matrices(lattice, kvectors, kernel, h, coefficients, mass)
+    c = stress(lattice, kernel, h, coefficients, rho0, mass)
+    return d if c == 0.0 else d + c * stress_matrices(lattice, kvectors, kernel, h, mass)
 
 
 def allowed_wavevectors(lattice, cells):
