@@ -222,3 +222,14 @@ kernel_transforms:
   kh_max: 60.0      # beyond the shortest reciprocal vectors |G| h of every lattice at h = 5
   count: 1201       # steps of 0.05 in kh
   h: 3.0            # the study's range: |G| h marked for each lattice
+
+# Stability under pressure (fig16): the exact dynamical matrix away from the stress-free
+# density, rho0 = ratio x rho_s (ratio < 1: compression, P > 0), over the Brillouin zone.
+pressure_stability:
+  kernels: [lucy, smooth, m4, m6, wendland_c4, wendland_c6]
+  lattices: [square, triangular, hexagonal]
+  potentials: [rho, rho_grad]
+  coefficients: {rho: 1.0, grad: 1.0}
+  h: {min: 2.0, max: 5.0, count: 31}
+  rho0_ratio: {min: 0.8, max: 1.2, count: 21}   # steps of 0.02, 1.0 among them
+  zone_points: 24                                 # holds every X, M and K point

@@ -369,6 +369,52 @@ properties:
         type: number
         exclusiveMinimum: 0
         default: 3.0
+  pressure_stability:
+    description: lattice dynamics away from the stress-free density (fig16)
+    type: object
+    additionalProperties: false
+    required: [kernels, lattices, potentials, coefficients, h, rho0_ratio]
+    properties:
+      kernels:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {$ref: "#/$defs/kernel"}
+      lattices:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {$ref: "#/$defs/lattice"}
+      potentials:
+        description: terms switched on (rho, rho_grad; the curvature terms are not swept)
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {enum: [rho, rho_grad]}
+      coefficients: {$ref: "#/$defs/term_coefficients"}
+      h:
+        description: evenly spaced grid of the range h
+        type: object
+        additionalProperties: false
+        required: [min, max, count]
+        properties:
+          min: {type: number, exclusiveMinimum: 0}
+          max: {type: number, exclusiveMinimum: 0}
+          count: {type: integer, minimum: 1}
+      rho0_ratio:
+        description: evenly spaced grid of rho0 / rho_s (< 1 compression, > 1 tension)
+        type: object
+        additionalProperties: false
+        required: [min, max, count]
+        properties:
+          min: {type: number, exclusiveMinimum: 0}
+          max: {type: number, exclusiveMinimum: 0}
+          count: {type: integer, minimum: 1}
+      zone_points:
+        description: the Brillouin zone sampled on zone_points x zone_points wavevectors (a multiple of 6 holds every X, M, K)
+        type: integer
+        minimum: 2
+        default: 24
   lattice_dynamics:
     description: lattice dynamics (Hessian, phonons) and elastic constants of perfect lattices
     type: object

@@ -46,7 +46,7 @@ def refusal(key, message):
 
 @dataclass(frozen=True, kw_only=True)
 class Grid:
-    """An evenly spaced grid of the range h: `count` values from `min` to `max`."""
+    """An evenly spaced grid (of the range h, or of ρ0/ρ_s): `count` values from `min` to `max`."""
 
     min: float
     max: float
@@ -297,6 +297,20 @@ class KernelTransforms:
 
 
 @dataclass(frozen=True, kw_only=True)
+class PressureStability:
+    """fig16: lattice dynamics away from the stress-free density, kernel × lattice ×
+    potential × h × ρ0/ρ_s, on a zone grid of zone_points² wavevectors."""
+
+    kernels: tuple[str, ...]
+    lattices: tuple[str, ...]
+    potentials: tuple[str, ...]
+    coefficients: Coefficients
+    h: Grid
+    rho0_ratio: Grid
+    zone_points: int
+
+
+@dataclass(frozen=True, kw_only=True)
 class Study:
     """The whole configuration; an optional section is None when the config leaves it out."""
 
@@ -311,6 +325,7 @@ class Study:
     lattice_sum_convergence: Convergence | None = None
     free_surfaces: FreeSurfaces | None = None
     kernel_transforms: KernelTransforms | None = None
+    pressure_stability: PressureStability | None = None
 
     def replica(self, scene, cells, seed):
         """A replica run: the scene with other cells and another seed."""
@@ -650,3 +665,6 @@ def check(study):
     if study.free_surfaces is not None:
         check_free_surfaces(study.free_surfaces)
     check_stability_map(study.stability_map)
+    if study.pressure_stability is not None:
+        check_grid("pressure_stability.h", study.pressure_stability.h)
+        check_grid("pressure_stability.rho0_ratio", study.pressure_stability.rho0_ratio)

@@ -94,6 +94,13 @@ TINY_CONFIG = {
     },
     "kernel_transforms": {"kernels": ["lucy", "smooth", "m4", "wendland_c4"], "kh_max": 30.0,
                           "count": 301, "h": 3.0},
+    "pressure_stability": {"kernels": ["lucy", "wendland_c4"], "lattices": ["square",
+                                                                         "hexagonal"],
+                           "potentials": ["rho", "rho_grad"],
+                           "coefficients": {"rho": 1.0, "grad": 1.0},
+                           "h": {"min": 2.5, "max": 3.0, "count": 3},
+                           "rho0_ratio": {"min": 0.9, "max": 1.1, "count": 3},
+                           "zone_points": 6},
     "melting": {
         "threshold": 1.0,
         "report_thresholds": [0.1, 0.5, 1.0],

@@ -303,9 +303,31 @@ def _kernel_figures(study):
                            "potential favours pairs.")]
 
 
+def _pressure_figures(study):
+    sweep = study.pressure_stability
+    if sweep is None or study.kernel_transforms is None:
+        return []
+    return [Figure(name="fig16_pressure_stability", category=EXTENSIONS,
+                   subcategory=WEIGHT_FUNCTIONS,
+                   data=("pressure_stability", "kernel_transforms"),
+                   plot="pressure:fig16_pressure_stability",
+                   claims="pressure:fig16_pressure_stability",
+                   caption="**Fig. 16 (extension).** Stability of the perfect lattices away "
+                           "from the stress-free density, by lattice dynamics: ρ0/ρ_s (below 1: "
+                           "compression, pressure P = a_ρ ρ_s²(ρ_s − ρ0) > 0) against h, a row "
+                           "per weight function, a column per lattice and potential "
+                           f"(a_ρ = {sweep.coefficients.rho:g}, a_∇ = "
+                           f"{sweep.coefficients.grad:g}). Green: frozen (every mode of the "
+                           f"{sweep.zone_points} × {sweep.zone_points} zone grid positive); "
+                           "orange: floppy (zero modes); red: unstable (negative modes). "
+                           "Dashed: the h at which ŵ's first negative lobe (fig15) reaches "
+                           "the lattice's shortest reciprocal vectors.")]
+
+
 def figures(study):
     """{name: Figure} of every figure and validation table the config makes."""
     entries = [*_lattice_sum_figures(), *_scene_figures(study), *_energy_check(study),
                *_section4_figures(study), *_curvature_figures(study), *_speed_figures(study),
-               *_surface_figures(study), *_kernel_figures(study)]
+               *_surface_figures(study), *_kernel_figures(study),
+               *_pressure_figures(study)]
     return {f.name: f for f in entries}

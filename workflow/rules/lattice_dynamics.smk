@@ -1,4 +1,5 @@
-# Section IV without simulation: exact Hessians, phonons and elastic constants (fig6).
+# Section IV without simulation: exact Hessians, phonons and elastic constants (fig6), and
+# the dynamical matrix under pressure (fig16).
 
 
 rule lattice_dynamics:
@@ -33,3 +34,20 @@ rule elastic:
         args={"settings": STUDY.lattice_dynamics},
     script:
         "../scripts/elastic.py"
+
+
+rule pressure_stability:
+    input:
+        code("pressure_stability.py"),
+    output:
+        "results/data/pressure_stability.nc",
+    log:
+        log_path("pressure_stability"),
+    benchmark:
+        benchmark_path("pressure_stability")
+    conda:
+        "../envs/spamcore.yaml"
+    params:
+        args=lambda w: {"sweep": STUDY.pressure_stability},
+    script:
+        "../scripts/pressure_stability.py"

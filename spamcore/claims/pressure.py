@@ -1,0 +1,102 @@
+"""fig16: stability under pressure.  (a) the paper: "Low-energy, high-pressure simulations
+can actually 'freeze'" — does compression remove Φ_ρ's zero modes, for which kernels and h;
+(b) Dehnen & Aly (2012): pairing needs a negative ŵ — is every unstable compressed lattice
+one where ŵ < 0 at the unstable wavevector (or one of its images k + G), and is every kernel
+with ŵ > 0 free of negative modes under compression?
+
+Input: the Datasets of `theory.pressure.sweep` and `theory.transforms.sweep`.
+"""
+
+import numpy as np
+
+from spamcore.claims import Claim
+from spamcore.core import kernels, lattices
+from spamcore.theory import pressure, transforms
+
+IMAGES = 2  # k + n₁b₁ + n₂b₂ with |n| ≤ IMAGES: the images where ŵ may be negative
+
+
+def _ranges(h, mask):
+    """'2–2.5, 4' of the h values where mask holds (runs of consecutive grid points)."""
+    runs, start = [], None
+    for k, m in enumerate(list(mask) + [False]):
+        if m and start is None:
+            start = k
+        if not m and start is not None:
+            runs.append(f"{h[start]:g}" if start == k - 1 else f"{h[start]:g}–{h[k - 1]:g}")
+            start = None
+    return ", ".join(runs) or "none"
+
+
+def _compressed(ds):
+    return ds.sel(rho0_ratio=ds.rho0_ratio[ds.rho0_ratio < 1 - 1e-9])
+
+
+def freezing_claim(ds):
+    """Φ_ρ: at which h does every compression of the sweep freeze the lattice?"""
+    comp = _compressed(ds).sel(potential="rho")
+    frozen = (comp.verdict == pressure.FROZEN).all("rho0_ratio")
+    measured = {f"{k} {lat}": "frozen at h = " + _ranges(ds.h.values,
+                                                        frozen.sel(kernel=k, lattice=lat).values)
+                for k in ds.kernel.values for lat in ds.lattice.values}
+    return Claim(id="compression_freezes_the_density_potential",
+                 claim="Low-energy, high-pressure simulations can 'freeze': compression "
+                       "removes the zero modes of Φ_ρ",
+                 expected="some kernel, lattice and h at which every compression of the "
+                          "sweep leaves no zero and no negative mode",
+                 measured=measured,
+                 tolerance=f"zone grid of {ds.attrs['zone_points']}² wavevectors; ρ0/ρ_s "
+                           f"from {float(comp.rho0_ratio.min()):g} to "
+                           f"{float(comp.rho0_ratio.max()):g}",
+                 passed=bool(frozen.any()))
+
+
+def negative_transform_at(kernel, lattice, k, h):
+    """min over the images k + G (|n| ≤ IMAGES) of ŵ(|k + G| h), and the |k + G| h there."""
+    b = lattices.reciprocal_vectors(lattice)
+    n = np.array([(i, j) for i in range(-IMAGES, IMAGES + 1) for j in range(-IMAGES, IMAGES + 1)])
+    kh = np.hypot(*(k + n @ b).T) * h
+    values = transforms.transform(kernel, kh)
+    return float(values.min()), float(kh[np.argmin(values)])
+
+
+def dehnen_aly_claims(ds):
+    """Where compression makes a lattice unstable, is ŵ negative at an image of the unstable
+    wavevector; and does a kernel with ŵ > 0 never go unstable under compression?"""
+    comp = _compressed(ds)
+    unstable = comp.verdict == pressure.UNSTABLE
+    explained, points = 0, 0
+    for idx in zip(*np.nonzero(unstable.values), strict=True):
+        point = comp.isel(dict(zip(unstable.dims, idx, strict=True)))
+        low, _ = negative_transform_at(str(point.kernel.values), str(point.lattice.values),
+                                       point.unstable_k.values, float(point.h))
+        explained += low < 0
+        points += 1
+    positive = [k for k in ds.kernel.values if kernels.kernel(str(k)).positive_definite]
+    bad = {f"{k} {lat} {pot}": "unstable under compression at h = " + _ranges(
+               ds.h.values, unstable.sel(kernel=k, lattice=lat, potential=pot).any(
+                   "rho0_ratio").values)
+           for k in positive for lat in ds.lattice.values for pot in ds.potential.values
+           if unstable.sel(kernel=k, lattice=lat, potential=pot).any()}
+    return [
+        Claim(id="unstable_only_where_the_transform_is_negative",
+              claim="Dehnen & Aly: a compressed lattice goes unstable only at wavevectors "
+                    "where the kernel's Fourier transform is negative",
+              expected="ŵ(|k + G| h) < 0 at an image of every unstable wavevector",
+              measured=f"{explained} of {points} unstable compressed points",
+              tolerance=f"images |n₁|, |n₂| ≤ {IMAGES}",
+              passed=explained == points),
+        Claim(id="positive_transform_kernels_never_unstable",
+              claim="A kernel with ŵ > 0 everywhere (the Wendland functions) has no negative "
+                    "modes at any compression",
+              expected="no unstable compressed point for " + ", ".join(map(str, positive)),
+              measured=bad or "none unstable",
+              tolerance=f"zone grid of {ds.attrs['zone_points']}² wavevectors",
+              passed=not bad),
+    ]
+
+
+def fig16_pressure_stability(data):
+    """Claims (a) and (b) of the pressure sweep."""
+    ds = data["pressure_stability"]
+    return [freezing_claim(ds), *dehnen_aly_claims(ds)]
