@@ -36,7 +36,7 @@ from spamcore.studies.timing import best_time  # noqa: E402
 CELLS = [(4, 3), (8, 6), (16, 12), (32, 24), (64, 48), (128, 117)]
 H, SKIN, MASS, DT = 3.0, 0.3, 1.0, 0.05
 TERMS = {"rho": (0.0, 0.0), "rho_grad": (1.0, 0.0), "rho_grad_curv": (1.0, 1.0)}
-KERNELS = ("lucy", "smooth")
+KERNELS = tuple(kernels.KERNELS)  # every weight function of the registry
 NUMPY_MAX = 3072
 AGREEMENT = 1e-6  # largest |F_ref − F| / max |F| before a reference is timed
 OUT = Path("results/benchmarks")

@@ -3,7 +3,7 @@
 
 # Lattice sums of the paper's Figs 1-3: a sweep over range h x lattice x weight function.
 lattice_sums:
-  kernels: [lucy, smooth]
+  kernels: [lucy, smooth, m4, m6, wendland_c4, wendland_c6]   # every kernel of the registry
   lattices: [square, triangular, hexagonal]
   h:
     min: 2.0    # the paper's range: 2 to 5 (units of (V/N)^(1/2))

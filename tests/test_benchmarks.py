@@ -14,7 +14,7 @@ from spamcore.core import dynamics, kernels, system  # noqa: E402
 from spamcore.core.potentials import Coefficients  # noqa: E402
 
 
-@pytest.mark.parametrize("kernel", ["lucy", "smooth"])
+@pytest.mark.parametrize("kernel", list(kernels.KERNELS))
 @pytest.mark.parametrize("a_grad", [0.0, 1.0])
 def test_numpy_reference_matches_spamcore(kernel, a_grad):
     s = system.perturbed_lattice("hexagonal", (4, 3), 0.05, 3)

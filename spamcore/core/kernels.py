@@ -191,7 +191,7 @@ class Kernel:
     continuity: int
     label: str
     colour: str
-    linestyle: str
+    linestyle: str | tuple
     knots: tuple = ()
     positive_definite: bool | None = None
     id: int = -1  # set by the registry: the kernel's number in numba code
@@ -211,10 +211,10 @@ KERNELS = numbered(
            label="quintic B-spline M6", colour="tab:purple", linestyle="-.",
            knots=(1.0 / 3.0, 2.0 / 3.0), positive_definite=False),
     Kernel("wendland_c4", wendland_c4, einstein_integral=5796.0 / 143.0, continuity=5,
-           label="Wendland C4", colour="tab:orange", linestyle="--",
+           label="Wendland C4", colour="tab:orange", linestyle=(0, (5, 1)),
            positive_definite=True),
     Kernel("wendland_c6", wendland_c6, einstein_integral=4974684.0 / 79135.0, continuity=7,
-           label="Wendland C6", colour="tab:brown", linestyle="-.",
+           label="Wendland C6", colour="tab:brown", linestyle=(0, (3, 1, 1, 1, 1, 1)),
            positive_definite=True),
 )
 

@@ -57,13 +57,27 @@ def kernel_colour(name):
     return kernels.kernel(str(name)).colour
 
 
+PANELS_PER_ROW = 3  # kernels side by side before the panels wrap to another row
+
+
 def kernel_panels(ds, nrows=1, height=3.2):
-    """Figure with one column per kernel of ds (shared x = h), titled by kernel."""
-    fig, axes = subplots(nrows, ds.sizes["kernel"], height, sharex=True, squeeze=False)
-    for col, kernel in enumerate(ds.kernel.values):
-        axes[0, col].set_title(kernel_title(kernel), fontsize=9)
-        axes[-1, col].set_xlabel(H_LABEL)
-    return fig, axes
+    """Figure with a block of `nrows` panels per kernel of ds (shared x = h), titled by
+    kernel, at most PANELS_PER_ROW kernels side by side; returns (fig, {kernel: [axes of its
+    block, top to bottom]})."""
+    names = list(ds.kernel.values)
+    ncols = min(len(names), PANELS_PER_ROW)
+    blocks = -(-len(names) // ncols)
+    fig, axes = subplots(nrows * blocks, ncols, height * blocks, sharex=True, squeeze=False)
+    panels = {}
+    for n, kernel in enumerate(names):
+        block, col = divmod(n, ncols)
+        panels[kernel] = [axes[block * nrows + r, col] for r in range(nrows)]
+        panels[kernel][0].set_title(kernel_title(kernel), fontsize=9)
+        panels[kernel][-1].set_xlabel(H_LABEL)
+    for n in range(len(names), blocks * ncols):  # an unfilled last row
+        for r in range(nrows):
+            axes[(blocks - 1) * nrows + r, n % ncols].set_visible(False)
+    return fig, panels
 
 
 def lattice_curves(ax, da, **style):
@@ -72,7 +86,8 @@ def lattice_curves(ax, da, **style):
         ax.plot(da.h, da.sel(lattice=lat), label=str(lat), **{**lattice_style(lat), **style})
 
 
-LINESTYLE_NAMES = {"-": "solid", ":": "dotted", "--": "dashed", "-.": "dash-dot"}
+LINESTYLE_NAMES = {"-": "solid", ":": "dotted", "--": "dashed", "-.": "dash-dot",
+                   (0, (5, 1)): "densely dashed", (0, (3, 1, 1, 1, 1, 1)): "dash-dot-dot"}
 
 
 def kernel_linestyle(name):

@@ -15,12 +15,26 @@ def _neighbours_axis(ax):
     top.tick_params(labelsize=6)
 
 
+MARKERS = {"square": "o", "triangular": "^", "hexagonal": "s"}
+
+
+def _accuracy_cost(ax, ds, kernel):
+    """Per lattice: the neighbours a 1 % density error needs, and the force cost there
+    (interpolated in h between the cost measurements)."""
+    for lat in ds.lattice.values:
+        h = float(ds.h_for_density_accuracy.sel(kernel=kernel, lattice=lat))
+        if np.isfinite(h):
+            cost = np.interp(h, ds.cost_h, ds.force_cost.sel(kernel=kernel))
+            ax.plot([np.pi * h**2 - 1.0], [cost], MARKERS.get(str(lat), "o"),
+                    color=style.kernel_colour(kernel))
+
+
 def fig12_lattice_sum_convergence(data):
     """Density error and Einstein-estimate error against the mean number of neighbours in
     range πh² − 1 (colour: lattice; line style: kernel; the lattices' own counts are the
     staircase `neighbours` of the Dataset), and the force cost per particle."""
     ds = data["lattice_sum_convergence"]
-    fig, axes = style.subplots(1, 3, 2.7)
+    fig, axes = style.subplots(1, 4, 2.7)
     for kernel in ds.kernel.values:
         dash = style.kernel_linestyle(kernel)
         for lat in ds.lattice.values:
@@ -31,6 +45,7 @@ def fig12_lattice_sum_convergence(data):
                             **{**style.lattice_style(lat), "linestyle": dash})
         axes[2].plot(np.pi * ds.cost_h**2 - 1.0, ds.force_cost.sel(kernel=kernel), "o",
                      linestyle=dash, color=style.kernel_colour(kernel), label=str(kernel))
+        _accuracy_cost(axes[3], ds, kernel)
     axes[0].set_ylabel(r"$|\rho_i - 1|$")
     axes[1].set_ylabel(r"$|\kappa_{integral} - \kappa_{lattice}| / \kappa_{lattice}$")
     axes[2].set_ylabel(r"force evaluation  [$\mu$s / particle]")
@@ -38,6 +53,8 @@ def fig12_lattice_sum_convergence(data):
     axes[2].set_title(f"{a['cost_lattice']}, {a['cost_particles']} particles, "
                       + style.potential_formula(a["a_rho"], a["a_grad"], a["a_curv"]),
                       fontsize=7)
+    axes[3].set_ylabel(r"cost of a 1 % density error  [$\mu$s / particle]")
+    axes[3].set_title("marker per lattice: o square, ^ triangular, s honeycomb", fontsize=6)
     for ax in axes:
         _neighbours_axis(ax)
     axes[1].legend(frameon=False, fontsize=7, title=style.kernel_linestyle_key(ds.kernel.values),

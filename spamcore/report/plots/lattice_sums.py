@@ -11,14 +11,13 @@ BULK_LABEL = r"bulk modulus $B = C_{11} + C_{12}$  [$m^2 (V/N)^{-3}$]"
 def _per_kernel(ds, variable, ylabel, reference=None):
     """`variable` against h, a curve per lattice and a panel per kernel (with a grey line at
     `reference`)."""
-    fig, axes = style.kernel_panels(ds)
-    for col, kernel in enumerate(ds.kernel.values):
-        ax = axes[0, col]
+    fig, panels = style.kernel_panels(ds)
+    for kernel, (ax,) in panels.items():
         style.lattice_curves(ax, ds[variable].sel(kernel=kernel))
         if reference is not None:
             ax.axhline(reference, color="0.6", linewidth=0.8)
         ax.set_ylabel(ylabel)
-    axes[0, 0].legend(frameon=False)
+    next(iter(panels.values()))[0].legend(frameon=False)
     return fig
 
 
@@ -30,17 +29,16 @@ def fig1_density(data):
 def fig2_einstein(data):
     """Einstein force constant: lattice sums and the integrated estimate, and their ratio."""
     ds = data["lattice_sums"]
-    fig, axes = style.kernel_panels(ds, nrows=2, height=5.2)
-    for col, kernel in enumerate(ds.kernel.values):
+    fig, panels = style.kernel_panels(ds, nrows=2, height=5.2)
+    for kernel, (top, bottom) in panels.items():
         sel = ds.sel(kernel=kernel)
-        top, bottom = axes[0, col], axes[1, col]
         style.lattice_curves(top, sel.kappa_einstein)
         top.plot(sel.h, sel.kappa_integrated, color="k", linestyle=":", label="integrated")
         top.set_ylabel(KAPPA_LABEL)
         style.lattice_curves(bottom, sel.kappa_einstein / sel.kappa_integrated)
         bottom.axhline(1.0, color="k", linestyle=":", linewidth=1.0)
         bottom.set_ylabel(r"$\kappa_{\rm Einstein}$ / integrated estimate")
-    axes[0, 0].legend(frameon=False)
+    next(iter(panels.values()))[0].legend(frameon=False)
     return fig
 
 
