@@ -127,7 +127,7 @@ stability_map:
 
 # Energy conservation with the curvature term (fig9): Lucy's function against the smooth one.
 energy_conservation:
-  kernels: [lucy, smooth]
+  kernels: [lucy, smooth, m4, m6, wendland_c4, wendland_c6]   # w‴ jumps at h: lucy, m4
   dts: [0.0125, 0.025, 0.05, 0.1]
   duration: 200.0         # simulated time of each run (4000 steps at dt = 0.05)
   jump_duration: 100.0    # every step saved over this time, to find the jumps at r = h

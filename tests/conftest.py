@@ -63,7 +63,7 @@ TINY_CONFIG = {
                        "displacement_rms": 0.02, "skin": 0.3}},
     },
     "energy_conservation": {
-        "kernels": ["lucy", "smooth"], "dts": [0.05, 0.1], "duration": 10.0,
+        "kernels": ["lucy", "smooth", "m4"], "dts": [0.05, 0.1], "duration": 10.0,
         "jump_duration": 5.0,
         "scene": {**TINY_SCENE, "coefficients": {"rho": 1.0, "grad": 1.0, "curv": 1.0}},
     },
@@ -94,7 +94,7 @@ TINY_CONFIG = {
     },
     "kernel_transforms": {"kernels": ["lucy", "smooth", "m4", "wendland_c4"], "kh_max": 30.0,
                           "count": 301, "h": 3.0},
-    "pressure_stability": {"kernels": ["lucy", "wendland_c4"], "lattices": ["square",
+    "pressure_stability": {"kernels": ["lucy", "smooth"], "lattices": ["square",
                                                                          "hexagonal"],
                            "potentials": ["rho", "rho_grad"],
                            "coefficients": {"rho": 1.0, "grad": 1.0},

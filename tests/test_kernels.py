@@ -99,3 +99,17 @@ def test_integrated_einstein_constant(kernel, h):
 def test_lucy_integral_is_90_over_7_pi_h4():
     assert kernels.integrated_einstein_constant("lucy", 3.0) == pytest.approx(
         90 / (7 * np.pi * 81), rel=1e-15)
+
+
+@pytest.mark.parametrize("kernel", KERNELS)
+def test_third_derivative_jumps_where_the_registry_says(kernel):
+    """w‴ is discontinuous exactly at the entry's third_derivative_jumps (q = r/h), among its
+    knots and r = h."""
+    h, eps = 2.0, 1e-9
+    entry = kernels.kernel(kernel)
+    for q in (*entry.knots, 1.0):
+        below, above = kernels.weight(kernel, np.array([q - eps, q + eps]) * h, h, 3)
+        jumps = abs(above - below) > 1e-6 * np.abs(kernels.weight(kernel, np.linspace(0, h, 50),
+                                                                   h, 3)).max()
+        assert jumps == (q in entry.third_derivative_jumps), q
+    assert (1.0 in entry.third_derivative_jumps) == (entry.continuity < 3)

@@ -62,3 +62,23 @@ def test_sweep_dataset_records_the_unstable_wavevector():
     assert ds.unstable_kh.where(~unstable).isnull().all()
     for name in ds.data_vars:
         assert {"units", "long_name"} <= set(ds[name].attrs)
+
+
+def test_claims_follow_the_verdicts():
+    """The freezing claim passes exactly when some compression row is frozen throughout; the
+    positive-transform claim lists every Wendland-class kernel that goes unstable."""
+    from spamcore.claims import pressure as claims
+
+    ds = pressure.sweep(["lucy", "smooth"], ["square"], ["rho"], [2.5, 3.0],
+                        [0.96, 0.98, 1.0, 1.02], CO, zone_points=6)
+    frozen = (ds.verdict.sel(rho0_ratio=[0.96, 0.98]) == pressure.FROZEN).all("rho0_ratio")
+    assert claims.freezing_claim(ds).passed == bool(frozen.any())
+    forced = ds.copy()
+    forced["verdict"] = ds.verdict.where(ds.kernel != "smooth", pressure.UNSTABLE)
+    forced["unstable_k"] = ds.unstable_k.fillna(1.0)
+    positive = claims.dehnen_aly_claims(forced)[1]
+    assert positive.passed is False and any(k.startswith("smooth") for k in positive.measured)
+    allfrozen = ds.copy()
+    allfrozen["verdict"] = ds.verdict.where(False, pressure.FROZEN)
+    assert claims.dehnen_aly_claims(allfrozen)[1].passed
+    assert claims.freezing_claim(allfrozen).passed

@@ -55,4 +55,25 @@ def fig9_energy_conservation(data):
               tolerance=f"ratios {JUMP_RATIO['lucy']:g} and {JUMP_RATIO['smooth']:g}",
               passed=ratios["lucy"] >= JUMP_RATIO["lucy"]
               and ratios["smooth"] < JUMP_RATIO["smooth"]),
+        *continuity_claims(ds),
     ]
+
+
+def continuity_claims(ds):
+    """Our check, for every kernel of the study: the energy jumps on the steps where a pair
+    crosses a radius at which the registry says w‴ jumps, and not otherwise."""
+    expect = {str(k): bool(kernels.kernel(str(k)).third_derivative_jumps)
+              for k in ds.kernel.values}
+    ratios = {k: jump_ratio(ds, k) for k in expect}
+    agree = {k: (ratios[k] >= JUMP_RATIO["lucy"]) if jumps else (ratios[k] < JUMP_RATIO["smooth"])
+             for k, jumps in expect.items()}
+    return [Claim(id="energy_jumps_where_w3_jumps",
+                  claim="(extension) Every kernel whose w‴ jumps (Lucy's at h, the cubic "
+                        "B-spline at h/2 and h) makes the energy jump when a pair crosses "
+                        "there; the others do not",
+                  expected=f"ratio ≥ {JUMP_RATIO['lucy']:g} where w‴ jumps, < "
+                           f"{JUMP_RATIO['smooth']:g} elsewhere",
+                  measured={k: f"ratio {ratios[k]:.3g}, w‴ "
+                               + ("jumps" if expect[k] else "continuous") for k in expect},
+                  tolerance=f"ratios {JUMP_RATIO['lucy']:g} and {JUMP_RATIO['smooth']:g}",
+                  passed=all(agree.values()))]

@@ -9,7 +9,7 @@ Input: the Datasets of `theory.pressure.sweep` and `theory.transforms.sweep`.
 
 import numpy as np
 
-from spamcore.claims import Claim
+from spamcore.claims import Claim, not_evaluated
 from spamcore.core import kernels, lattices
 from spamcore.theory import pressure, transforms
 
@@ -96,7 +96,50 @@ def dehnen_aly_claims(ds):
     ]
 
 
+PAPER_CURVATURE_KERNEL = "smooth"  # the paper's function for its curvature runs
+CURVATURE_LATTICE, CURVATURE_POTENTIAL = "hexagonal", "rho_grad"  # the paper's runs
+
+
+def curvature_kernel_claim(ds, conservation):
+    """(c) Which kernel for the curvature runs: the smallest energy error with the curvature
+    term at the scene's dt (fig9) among the kernels the pressure sweep does not find more
+    often unstable than the paper's, on the honeycomb with Φ_ρ + Φ_∇ρ at the fig9 h."""
+    dt = conservation.attrs.get("scene_dt", float(conservation.dt.values.min()))
+    kernels_both = [str(k) for k in conservation.kernel.values if k in ds.kernel.values]
+    if PAPER_CURVATURE_KERNEL not in kernels_both:
+        return not_evaluated(id="kernel_for_the_curvature_runs",
+                             claim="The paper's choice for the curvature runs is the best "
+                                   "kernel by energy conservation and stability together",
+                             expected=PAPER_CURVATURE_KERNEL, tolerance="",
+                             why=f"needs {PAPER_CURVATURE_KERNEL} in both the energy study "
+                                 "and the pressure sweep")
+    h = float(ds.h.sel(h=conservation.attrs.get("h", 3.0), method="nearest"))
+    sel = ds.sel(lattice=CURVATURE_LATTICE, potential=CURVATURE_POTENTIAL, h=h)
+    unstable = {k: float((sel.verdict.sel(kernel=k) == pressure.UNSTABLE).mean())
+                for k in kernels_both}
+    error = {k: float(conservation.max_energy_error.sel(kernel=k).sel(dt=dt, method="nearest"))
+             for k in kernels_both}
+    reference = unstable.get(PAPER_CURVATURE_KERNEL, min(unstable.values(), default=0.0))
+    fit = [k for k in kernels_both if unstable[k] <= reference]
+    best = min(fit, key=error.get) if fit else None
+    return Claim(id="kernel_for_the_curvature_runs",
+                 claim=f"The paper's choice for the curvature runs ({PAPER_CURVATURE_KERNEL}) "
+                       "is the best kernel by energy conservation and stability together",
+                 expected=f"{PAPER_CURVATURE_KERNEL}: the smallest energy error among the "
+                          "kernels no more often unstable under pressure",
+                 measured={**{k: f"energy error {error[k]:.3g} at dt = {dt:g}; unstable at "
+                                 f"{unstable[k]:.0%} of ρ0/ρ_s ({CURVATURE_LATTICE}, "
+                                 f"{CURVATURE_POTENTIAL}, h = {h:g})" for k in kernels_both},
+                           "best": best or "none"},
+                 tolerance="energy error: fig9's largest |E − E0|/|E0|; stability: fraction "
+                           "of the pressure sweep's ρ0/ρ_s with negative modes",
+                 passed=None if best is None else best == PAPER_CURVATURE_KERNEL)
+
+
 def fig16_pressure_stability(data):
-    """Claims (a) and (b) of the pressure sweep."""
+    """Claims (a), (b) and, with fig9's energy study, (c) of the pressure sweep."""
     ds = data["pressure_stability"]
-    return [freezing_claim(ds), *dehnen_aly_claims(ds)]
+    out = [freezing_claim(ds), *dehnen_aly_claims(ds)]
+    if "energy_conservation" in data:
+        out.append(curvature_kernel_claim(ds, data["energy_conservation"]))
+    return out

@@ -182,7 +182,8 @@ class Kernel:
     """A weight function: its numba (w, w′, w″, w‴)(r, h), κ πh⁴ of the integrated Einstein
     estimate (see `integrated_einstein_constant`), the number of its derivatives that are
     continuous at r = h, its label, colour and line style in figures, and the knots q = r/h
-    inside (0, 1) where its polynomial pieces meet (for quadratures), and whether theory
+    inside (0, 1) where its polynomial pieces meet (for quadratures), the q in (0, 1] where
+    its w‴ jumps (the energy study marks pairs crossing them), and whether theory
     makes it positive definite in 2D (a positive Fourier transform; None: not known)."""
 
     name: str
@@ -193,6 +194,7 @@ class Kernel:
     colour: str
     linestyle: str | tuple
     knots: tuple = ()
+    third_derivative_jumps: tuple = ()
     positive_definite: bool | None = None
     id: int = -1  # set by the registry: the kernel's number in numba code
 
@@ -200,13 +202,13 @@ class Kernel:
 KERNELS = numbered(
     Kernel("lucy", lucy, einstein_integral=90.0 / 7.0, continuity=2,
            label="Lucy's weight function", colour="tab:red", linestyle="-",
-           positive_definite=False),
+           third_derivative_jumps=(1.0,), positive_definite=False),
     Kernel("smooth", smooth, einstein_integral=70.0 / 3.0, continuity=3,
            label="smoother weight function", colour="tab:blue", linestyle=":",
            positive_definite=True),
     Kernel("m4", m4, einstein_integral=120.0 / 7.0, continuity=2,
            label="cubic B-spline M4", colour="tab:green", linestyle="--", knots=(0.5,),
-           positive_definite=False),
+           third_derivative_jumps=(0.5, 1.0), positive_definite=False),
     Kernel("m6", m6, einstein_integral=8955765.0 / 228484.0, continuity=4,
            label="quintic B-spline M6", colour="tab:purple", linestyle="-.",
            knots=(1.0 / 3.0, 2.0 / 3.0), positive_definite=False),

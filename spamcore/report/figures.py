@@ -312,6 +312,8 @@ def _pressure_figures(study):
                    data=("pressure_stability", "kernel_transforms"),
                    plot="pressure:fig16_pressure_stability",
                    claims="pressure:fig16_pressure_stability",
+                   evidence=("pressure_stability", "kernel_transforms",
+                             *(("energy_conservation",) if study.energy_conservation else ())),
                    caption="**Fig. 16 (extension).** Stability of the perfect lattices away "
                            "from the stress-free density, by lattice dynamics: ρ0/ρ_s (below 1: "
                            "compression, pressure P = a_ρ ρ_s²(ρ_s − ρ0) > 0) against h, a row "
