@@ -233,3 +233,22 @@ pressure_stability:
   h: {min: 2.0, max: 5.0, count: 31}
   rho0_ratio: {min: 0.8, max: 1.2, count: 21}   # steps of 0.02, 1.0 among them
   zone_points: 24                                 # holds every X, M and K point
+
+# Pairing by MD (fig17): compressed square lattices with Phi_rho, the smallest periodic box
+# beyond 2h, 5 seeds per point, beside the lattice dynamics of the same model.
+pairing_md:
+  kernels: [lucy, smooth, m4, m6, wendland_c4, wendland_c6]
+  lattice: square
+  cells: [7, 7]               # 49 particles: the smallest square box longer than 2h = 6
+  h: 3.0
+  a_rho: 1.0
+  rho0_ratio: [0.8, 0.9, 0.95, 1.0]
+  seeds: [1, 2, 3, 4, 5]
+  zone_points: 24
+  run:
+    integrator: rk4
+    dt: 0.05
+    steps: 4000               # t = 200: long enough for an unstable mode to grow
+    stride: 4000
+    displacement_rms: 0.02
+    skin: 0.3

@@ -152,17 +152,7 @@ properties:
             type: array
             uniqueItems: true
             items: {type: number, exclusiveMinimum: 0}
-          run:
-            type: object
-            additionalProperties: false
-            required: [integrator, dt, steps, stride, displacement_rms, skin]
-            properties:
-              integrator: {$ref: "#/$defs/integrator"}
-              dt: {type: number, exclusiveMinimum: 0}
-              steps: {type: integer, minimum: 1}
-              stride: {type: integer, minimum: 1}
-              displacement_rms: {type: number, minimum: 0}
-              skin: {type: number, minimum: 0}
+          run: {$ref: "#/$defs/md_run"}
   energy_conservation:
     description: energy error with the curvature term, Lucy's function against the smooth one
     type: object
@@ -415,6 +405,34 @@ properties:
         type: integer
         minimum: 2
         default: 24
+  pairing_md:
+    description: MD of compressed lattices, pairing against lattice dynamics (fig17)
+    type: object
+    additionalProperties: false
+    required: [kernels, lattice, cells, h, rho0_ratio, seeds, run]
+    properties:
+      kernels:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {$ref: "#/$defs/kernel"}
+      lattice: {$ref: "#/$defs/lattice"}
+      cells: {$ref: "#/$defs/cells"}
+      h: {type: number, exclusiveMinimum: 0}
+      a_rho: {type: number, exclusiveMinimum: 0, default: 1.0}
+      rho0_ratio:
+        description: rho0 / rho_s of the runs (< 1 compression)
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, exclusiveMinimum: 0}
+      seeds:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: integer, minimum: 0}
+      zone_points: {type: integer, minimum: 2, default: 24}
+      run: {$ref: "#/$defs/md_run"}
   lattice_dynamics:
     description: lattice dynamics (Hessian, phonons) and elastic constants of perfect lattices
     type: object
@@ -505,6 +523,18 @@ $defs:
       seed: {type: integer, minimum: 0, description: seed of the initial displacements}
       displacement_rms: {type: number, minimum: 0, description: rms initial displacement}
       skin: {type: number, minimum: 0, description: Verlet skin of the pair list}
+  md_run:
+    description: how an MD run from the perturbed perfect lattice is integrated
+    type: object
+    additionalProperties: false
+    required: [integrator, dt, steps, stride, displacement_rms, skin]
+    properties:
+      integrator: {$ref: "#/$defs/integrator"}
+      dt: {type: number, exclusiveMinimum: 0}
+      steps: {type: integer, minimum: 1}
+      stride: {type: integer, minimum: 1}
+      displacement_rms: {type: number, minimum: 0}
+      skin: {type: number, minimum: 0}
   term_coefficients:
     description: coefficients of the potential terms
     type: object

@@ -311,6 +311,22 @@ class PressureStability:
 
 
 @dataclass(frozen=True, kw_only=True)
+class PairingMD:
+    """fig17: MD of compressed lattices (Φ_ρ at ρ0 = ratio ρ_s), kernel × ratio × seed,
+    beside the lattice dynamics of the same model (zone grid of zone_points²)."""
+
+    kernels: tuple[str, ...]
+    lattice: str
+    cells: tuple[int, int]
+    h: float
+    a_rho: float
+    rho0_ratio: tuple[float, ...]
+    seeds: tuple[int, ...]
+    zone_points: int
+    run: MapRun
+
+
+@dataclass(frozen=True, kw_only=True)
 class Study:
     """The whole configuration; an optional section is None when the config leaves it out."""
 
@@ -326,6 +342,7 @@ class Study:
     free_surfaces: FreeSurfaces | None = None
     kernel_transforms: KernelTransforms | None = None
     pressure_stability: PressureStability | None = None
+    pairing_md: PairingMD | None = None
 
     def replica(self, scene, cells, seed):
         """A replica run: the scene with other cells and another seed."""
@@ -665,6 +682,10 @@ def check(study):
     if study.free_surfaces is not None:
         check_free_surfaces(study.free_surfaces)
     check_stability_map(study.stability_map)
+    pairing = study.pairing_md
+    if pairing is not None:
+        check_box("pairing_md.cells", pairing.lattice, pairing.cells, pairing.h)
+        check_stride("pairing_md.run", pairing.run.steps, pairing.run.stride)
     if study.pressure_stability is not None:
         check_grid("pressure_stability.h", study.pressure_stability.h)
         check_grid("pressure_stability.rho0_ratio", study.pressure_stability.rho0_ratio)

@@ -113,3 +113,35 @@ def test_third_derivative_jumps_where_the_registry_says(kernel):
                                                                    h, 3)).max()
         assert jumps == (q in entry.third_derivative_jumps), q
     assert (1.0 in entry.third_derivative_jumps) == (entry.continuity < 3)
+
+
+def test_cached_dispatch_calls_each_kernel_in_a_fresh_process(tmp_path):
+    """Compiled code loaded from numba's cache (a second process) still calls each kernel by
+    its own number: every entry's w, w′, w″, w‴ against its plain-Python function."""
+    import os
+    import subprocess
+    import sys
+
+    script = (
+        "import numpy as np\n"
+        "from spamcore.core import kernels, lattices, neighbours, potentials\n"
+        "pos, box = lattices.positions('square', 7, 7)\n"
+        "ii, jj = neighbours.pair_list(pos, box, 3.0)\n"
+        "d = neighbours.minimum_image(pos[ii] - pos[jj], box)\n"
+        "r = np.hypot(d[:, 0], d[:, 1])\n"
+        "for name, k in kernels.KERNELS.items():\n"  # a cached caller in another module first
+        "    rho = potentials.density(pos, box, np.ones(len(pos)), ii, jj, k.id, 3.0)\n"
+        "    w = lambda x: k.function.py_func(x, 3.0)[0]\n"
+        "    ref = w(0.0) + np.bincount(ii, [w(x) for x in r], len(pos))\n"
+        "    ref += np.bincount(jj, [w(x) for x in r], len(pos))\n"
+        "    assert np.allclose(rho, ref, rtol=1e-13), name\n"
+        "r = np.linspace(0.0, 3.2, 17)\n"
+        "for name, k in kernels.KERNELS.items():\n"
+        "    for n in range(4):\n"
+        "        ref = np.array([k.function.py_func(x, 3.0)[n] for x in r])\n"
+        "        got = kernels.weight(name, r, 3.0, n)\n"
+        "        assert np.allclose(got, ref, rtol=1e-13, atol=1e-15), (name, n)\n"
+    )
+    env = {**os.environ, "SPAMCORE_NUMBA_CACHE": str(tmp_path)}
+    for _ in range(2):  # the first compiles and writes the cache, the second loads it
+        subprocess.run([sys.executable, "-c", script], check=True, env=env)

@@ -227,24 +227,17 @@ def kernel(name):
 
 
 def _dispatch(functions):
-    """f(kid, r, h) = functions[kid](r, h), for numba code: the registry's functions
-    chained by their numbers (kid 0 is the first, the last takes every other kid)."""
-    first = functions[0]
-    if len(functions) == 1:
-        @njit
-        def only(kid, r, h):
-            return first(r, h)
-
-        return only
-    rest = _dispatch(functions[1:])
-
-    @njit
-    def pick(kid, r, h):
-        if kid == 0:
-            return first(r, h)
-        return rest(kid - 1, r, h)
-
-    return pick
+    """f(kid, r, h) = functions[kid](r, h) for numba code: one flat function over the
+    registry's functions by their numbers (the last takes every other kid).  It is written
+    out as source rather than chained closures: numba names compiled closures by their
+    qualified name, so a chain of several same-named closures can be linked to the wrong
+    one when cached code is loaded (seen with three or more kernels)."""
+    last = len(functions) - 1
+    body = "".join(f"    if kid == {n}:\n        return f{n}(r, h)\n" for n in range(last))
+    source = f"def derivatives(kid, r, h):\n{body}    return f{last}(r, h)\n"
+    namespace = {f"f{n}": f for n, f in enumerate(functions)}
+    exec(compile(source, f"<{__name__} dispatch>", "exec"), namespace)  # noqa: S102
+    return njit(namespace["derivatives"])
 
 
 derivatives = _dispatch(tuple(k.function for k in KERNELS.values()))

@@ -326,10 +326,30 @@ def _pressure_figures(study):
                            "the lattice's shortest reciprocal vectors.")]
 
 
+def _pairing_figures(study):
+    md = study.pairing_md
+    if md is None or study.kernel_transforms is None:
+        return []
+    run = md.run
+    return [Figure(name="fig17_pairing", category=EXTENSIONS, subcategory=WEIGHT_FUNCTIONS,
+                   data=("pairing_md", "kernel_transforms"), plot="pairing:fig17_pairing",
+                   claims="pairing:fig17_pairing",
+                   caption="**Fig. 17 (extension).** Pairing by MD: the perturbed "
+                           f"{md.lattice} lattice ({md.cells[0]} × {md.cells[1]} cells, h = "
+                           f"{md.h:g}, Φ_ρ with a_ρ = {md.a_rho:g}) compressed to ρ0 = ratio × "
+                           f"ρ_s, run for t = {run.steps * run.dt:g} ({run.integrator}, dt = "
+                           f"{run.dt:g}, {len(md.seeds)} seeds). Top: the first seed's "
+                           "particles at the end, at the strongest compression, per weight "
+                           "function; bottom: the fraction of particles whose nearest "
+                           "neighbour is closer than half a bond, against the pressure (band: "
+                           "the range over seeds; filled: the lattice dynamics of the same "
+                           "model finds negative modes there, fig16).")]
+
+
 def figures(study):
     """{name: Figure} of every figure and validation table the config makes."""
     entries = [*_lattice_sum_figures(), *_scene_figures(study), *_energy_check(study),
                *_section4_figures(study), *_curvature_figures(study), *_speed_figures(study),
                *_surface_figures(study), *_kernel_figures(study),
-               *_pressure_figures(study)]
+               *_pressure_figures(study), *_pairing_figures(study)]
     return {f.name: f for f in entries}

@@ -1,5 +1,5 @@
 # Figs 4-5 and fig8: MD scenes, the replica runs of the melting-time table, and fig9's energy
-# conservation with the curvature term.
+# conservation with the curvature term; fig17: MD of compressed lattices (pairing).
 
 
 rule md_scene:
@@ -91,3 +91,20 @@ rule energy_conservation_study:
         args={"settings": STUDY.energy_conservation},
     script:
         "../scripts/energy_conservation_study.py"
+
+
+rule pairing_md:
+    input:
+        code("pairing_md.py"),
+    output:
+        "results/data/pairing_md.nc",
+    log:
+        log_path("pairing_md"),
+    benchmark:
+        benchmark_path("pairing_md")
+    conda:
+        "../envs/spamcore.yaml"
+    params:
+        args=lambda w: {"settings": STUDY.pairing_md},
+    script:
+        "../scripts/pairing_md.py"

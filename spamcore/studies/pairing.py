@@ -1,0 +1,120 @@
+"""Pairing under pressure, by MD where it is cheap: a compressed lattice in a periodic box.
+
+Each point runs the perturbed perfect lattice with Φ_ρ at ρ0 = ratio × ρ_s (ρ_s the site
+density, as `theory.pressure`: the same kernel, h, a_ρ and lattice on both sides), for a
+fixed time and several seeds, and measures at the end the paired fraction — the particles
+whose nearest neighbour is closer than half the lattice bond — and the rms bond change.
+Beside each point the lattice-dynamics verdict of the same model is recorded.
+"""
+
+import numpy as np
+import xarray as xr
+
+from spamcore import io
+from spamcore.config import Scene
+from spamcore.core import analysis, dynamics, lattices, neighbours
+from spamcore.core.potentials import Coefficients
+from spamcore.studies import scenes
+from spamcore.theory import lattice_dynamics, pressure
+
+PAIR_FRACTION = 0.5  # a neighbour closer than this × the bond length makes a pair
+
+
+def nearest_distances(positions, box, cutoff):
+    """Distance from each particle to its nearest neighbour (cutoff where none is closer)."""
+    ii, jj = neighbours.pair_list(positions, box, cutoff)
+    d = neighbours.minimum_image(positions[ii] - positions[jj], box)
+    r = np.hypot(d[:, 0], d[:, 1])
+    out = np.full(len(positions), float(cutoff))
+    np.minimum.at(out, ii, r)
+    np.minimum.at(out, jj, r)
+    return out
+
+
+def paired_fraction(positions, box, bond):
+    """Fraction of particles whose nearest neighbour is closer than PAIR_FRACTION × bond."""
+    return float(np.mean(nearest_distances(positions, box, bond) < PAIR_FRACTION * bond))
+
+
+def point_scene(settings, kernel, ratio, seed):
+    """The Scene of one MD run: Φ_ρ with a_ρ of the settings at ρ0 = ratio ρ_s."""
+    rho_s = lattice_dynamics.site_density(settings.lattice, kernel, settings.h)
+    run = settings.run
+    return Scene(lattice=settings.lattice, cells=tuple(settings.cells), kernel=kernel,
+                 h=settings.h, mass=1.0, coefficients=Coefficients(settings.a_rho),
+                 rho0=ratio * rho_s, integrator=run.integrator, dt=run.dt, steps=run.steps,
+                 stride=run.stride, seed=seed, displacement_rms=run.displacement_rms,
+                 skin=run.skin)
+
+
+def run_point(scene):
+    """(paired fraction, rms bond change / b, final positions, largest energy error)."""
+    start, potential = scenes.build(scene)
+    traj = dynamics.simulate(start, potential, scene.integrator, scene.dt, scene.steps,
+                             scene.stride, skin=scene.skin, raise_on_blowup=False)
+    b = lattices.lattice(scene.lattice).nearest_neighbour_distance
+    bi, bj = analysis.bonds(scene.lattice, start.lattice_sites, start.box)
+    final = traj.positions[-1]
+    change = analysis.rms_bond_change(final[None], start.lattice_sites, start.box, bi, bj)
+    return (paired_fraction(final, start.box, b), float(np.ravel(change)[0]) / b,
+            final, analysis.largest_energy_error(traj.total_energy))
+
+
+def study(settings, *, log=None):
+    """Dataset over (kernel, rho0_ratio, seed): paired_fraction, bond_change,
+    max_energy_error; over (kernel, rho0_ratio): pressure and theory_verdict (the same
+    model's lattice dynamics); positions (kernel, rho0_ratio, particle, xy) at the end of
+    the first seed's run."""
+    names, ratios, seeds = list(settings.kernels), list(settings.rho0_ratio), list(settings.seeds)
+    shape = (len(names), len(ratios), len(seeds))
+    paired, change, error = np.zeros(shape), np.zeros(shape), np.zeros(shape)
+    verdicts = np.empty(shape[:2], dtype=object)
+    pressures = np.zeros(shape[:2])
+    snapshots = None
+    for a, kernel in enumerate(names):
+        spectra, rho_s = pressure.point_spectra(settings.lattice, kernel, settings.h,
+                                                Coefficients(settings.a_rho), ratios,
+                                                ["rho"], settings.zone_points)
+        for r, ratio in enumerate(ratios):
+            _, negative, zero, _ = spectra["rho"][r]
+            verdicts[a, r] = pressure.verdict(negative, zero)
+            pressures[a, r] = pressure.pressure(rho_s, ratio * rho_s, settings.a_rho)
+            for s, seed in enumerate(seeds):
+                paired[a, r, s], change[a, r, s], final, error[a, r, s] = run_point(
+                    point_scene(settings, kernel, ratio, seed))
+                if snapshots is None:
+                    snapshots = np.zeros((*shape[:2], *final.shape))
+                if s == 0:
+                    snapshots[a, r] = final
+                if log is not None:
+                    log(f"{kernel} rho0/rho_s={ratio:g} seed {seed}: paired "
+                        f"{paired[a, r, s]:.2f}, bond change {change[a, r, s]:.2f} b")
+    dims = ("kernel", "rho0_ratio", "seed")
+    ds = xr.Dataset(
+        {"paired_fraction": (dims, paired), "bond_change": (dims, change),
+         "max_energy_error": (dims, error),
+         "pressure": (dims[:2], pressures),
+         "theory_verdict": (dims[:2], verdicts.astype(str)),
+         "positions": (("kernel", "rho0_ratio", "particle", "xy"), snapshots)},
+        coords={"kernel": names, "rho0_ratio": np.asarray(ratios, float), "seed": seeds,
+                "xy": ["x", "y"]})
+    io.describe(ds, {
+        "paired_fraction": (f"particles whose nearest neighbour is closer than "
+                            f"{PAIR_FRACTION:g} bond at the end of the run", "1"),
+        "bond_change": ("rms change of the nearest-neighbour bonds over the bond length, at "
+                        "the end", "1"),
+        "max_energy_error": ("largest |E - E0|/|E0| of the run", "1"),
+        "pressure": ("P = a_rho rho_s^2 (rho_s - rho0)", "E l-2"),
+        "theory_verdict": ("lattice dynamics of the same model: frozen, floppy, unstable",
+                           "1"),
+        "positions": ("positions at the end of the first seed's run (unwrapped)", "l"),
+    })
+    ds["rho0_ratio"].attrs.update(long_name="rho0 / rho_s (< 1: compression)", units="1")
+    run = settings.run
+    ds.attrs.update(lattice=settings.lattice, cells="x".join(map(str, settings.cells)),
+                    h=float(settings.h), a_rho=float(settings.a_rho),
+                    zone_points=int(settings.zone_points), integrator=run.integrator,
+                    dt=float(run.dt), steps=int(run.steps),
+                    duration=float(run.dt * run.steps),
+                    displacement_rms=float(run.displacement_rms))
+    return ds
