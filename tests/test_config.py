@@ -2,12 +2,14 @@
 
 import copy
 import dataclasses
+import re
 
 import numpy as np
 import pytest
 from conftest import ROOT, TINY_CONFIG
 
 from spamcore import config
+from spamcore.core import kernels
 from spamcore.core.potentials import Coefficients
 
 SCHEMA = config.read_yaml(ROOT / "config/schema.yaml")
@@ -58,7 +60,8 @@ def test_sections_left_out_are_none_and_defaults_are_filled():
 
 def test_allowed_names_come_from_the_registries():
     schema = config.with_registries(SCHEMA)
-    assert schema["$defs"]["kernel"]["enum"] == ["lucy", "smooth"]
+    assert schema["$defs"]["kernel"]["enum"] == ["lucy", "smooth", "m4", "m6", "wendland_c4",
+                                                 "wendland_c6"]
     assert schema["$defs"]["stable_integrator"]["enum"] == ["rk4", "verlet"]
     assert schema["$defs"]["potential"]["enum"] == ["rho", "rho_grad", "rho_curv",
                                                     "rho_grad_curv"]
@@ -185,7 +188,8 @@ def test_a_bad_config_is_refused_naming_the_key(case):
 
 
 def test_the_refusal_says_what_is_allowed():
-    with pytest.raises(config.ConfigError, match=r"'gauss' is not one of \['lucy', 'smooth'\]"):
+    allowed = re.escape(str(list(kernels.KERNELS)))
+    with pytest.raises(config.ConfigError, match=rf"'gauss' is not one of {allowed}"):
         _study(_with(("lattice_sums", "kernels"), ["gauss"]))
     with pytest.raises(config.ConfigError, match="use at least 4 x 3 cells"):
         _study(_with(("scenes", "fig4", "cells"), [3, 3]))

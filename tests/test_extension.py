@@ -37,7 +37,7 @@ from spamcore.report.plots import lattice_sums as plots
 from spamcore.theory import lattice_sums
 
 assert kernels.__file__.startswith(sys.argv[1]), kernels.__file__
-assert list(kernels.KERNELS) == ["lucy", "smooth", "quartic"]
+assert list(kernels.KERNELS)[-1] == "quartic" and len(kernels.KERNELS) == 7
 raw = copy.deepcopy(TINY_CONFIG)
 raw["lattice_sums"]["kernels"] = ["lucy", "quartic"]
 raw["scenes"]["fig4"]["kernel"] = "quartic"
@@ -61,7 +61,7 @@ def test_a_new_weight_function_is_one_entry_of_kernels_py(tmp_path):
     text = path.read_text()
     text = text.replace("\n\n@dataclass(frozen=True)\nclass Kernel", QUARTIC
                         + "@dataclass(frozen=True)\nclass Kernel")
-    text = text.replace('linestyle=":"),\n)', 'linestyle=":"),\n' + ENTRY + ")")
+    text = text.replace("positive_definite=True),\n)", "positive_definite=True),\n" + ENTRY + ")")
     assert "quartic, einstein_integral" in text and "def quartic" in text
     path.write_text(text)
     env = {"SPAMCORE_NUMBA_CACHE": str(tmp_path / "numba"), "PATH": "/usr/bin:/bin"}

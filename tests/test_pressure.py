@@ -31,7 +31,8 @@ def test_density_potential_is_floppy_at_the_stress_free_density(lattice):
     """Φ_ρ: N constraints against 2N coordinates leave one zero branch per Bravais site (and
     more at zone-boundary points where a density row of J(k) vanishes)."""
     points = 6
-    spectra, _ = pressure.point_spectra(lattice, "lucy", 3.0, CO, [1.0], ["rho"], points)
+    spectra, _ = pressure.point_spectra(lattice, "lucy", 3.0, CO, [1.0], potentials=["rho"],
+                                        points=points)
     low, negative, zero, _ = spectra["rho"][0]
     nb = len(lattices.lattice(lattice).primitive_basis)
     assert negative == 0 and zero >= (points**2 - 1) * nb  # nb constraints, 2nb coordinates

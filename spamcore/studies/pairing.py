@@ -74,7 +74,8 @@ def study(settings, *, log=None):
     for a, kernel in enumerate(names):
         spectra, rho_s = pressure.point_spectra(settings.lattice, kernel, settings.h,
                                                 Coefficients(settings.a_rho), ratios,
-                                                ["rho"], settings.zone_points)
+                                                potentials=["rho"],
+                                                points=settings.zone_points)
         for r, ratio in enumerate(ratios):
             _, negative, zero, _ = spectra["rho"][r]
             verdicts[a, r] = pressure.verdict(negative, zero)

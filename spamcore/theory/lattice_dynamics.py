@@ -106,7 +106,7 @@ def density_sum_hessian(positions, box, kernel, h, mass=1.0):
     return out.reshape(2 * n, 2 * n)
 
 
-def hessian(lattice, cells, kernel, h, coefficients, mass=1.0, rho0=None):
+def hessian(lattice, cells, kernel, h, coefficients, mass=1.0, *, rho0=None):
     """Exact Hessian ∂²Φ/∂r∂r (2N × 2N) of the perfect periodic lattice of `cells`:
     JᵀJ, plus a_ρ(ρ_s − ρ0) Σ_i ∇∇ρ_i away from the stress-free ρ0 = ρ_s (the residuals
     ∇ρ_i, A_i, B_i vanish on the perfect lattice whatever ρ0)."""
@@ -187,7 +187,7 @@ def stress(lattice, kernel, h, coefficients, rho0, mass=1.0):
     return coefficients.rho * (site_density(lattice, kernel, h, mass) - rho0)
 
 
-def dynamical_matrices(lattice, kvectors, kernel, h, coefficients, mass=1.0, rho0=None):
+def dynamical_matrices(lattice, kvectors, kernel, h, coefficients, mass=1.0, *, rho0=None):
     """D(k) (K, 2nb, 2nb) of the primitive basis at each wavevector (rows of kvectors):
     J(k)ᴴJ(k)/m, plus a_ρ(ρ_s − ρ0) S(k) where ρ0 differs from the site density ρ_s."""
     d = stress_free_matrices(lattice, kvectors, kernel, h, coefficients, mass)

@@ -50,7 +50,7 @@ def spectrum_summary(eigenvalues, kvectors, tolerance=TOLERANCE):
             int((np.abs(eigenvalues) <= scale).sum()), kvectors[lowest])
 
 
-def point_spectra(lattice, kernel, h, coefficients, ratios, potentials, points):
+def point_spectra(lattice, kernel, h, coefficients, ratios, *, potentials, points):
     """{potential: [spectrum_summary per ρ0/ρ_s]} and ρ_s of one (lattice, kernel, h), with
     D(k) = D₀(k) + a_ρ(ρ_s − ρ0) S(k) from S and D₀ computed once."""
     k = zone_grid(lattice, points)
@@ -65,7 +65,7 @@ def point_spectra(lattice, kernel, h, coefficients, ratios, potentials, points):
     return out, rho_s
 
 
-def sweep(kernel_names, lattice_names, potentials, h_values, ratios, coefficients,
+def sweep(kernel_names, lattice_names, potentials, h_values, ratios, coefficients, *,
           zone_points=24):
     """Dataset over (kernel, lattice, potential, h, rho0_ratio): pressure, min_eigenvalue,
     negative_modes, zero_modes, unstable_k (component x, y; the wavevector of the smallest
@@ -84,7 +84,7 @@ def sweep(kernel_names, lattice_names, potentials, h_values, ratios, coefficient
         for b, lat in enumerate(lats):
             for c, h in enumerate(h_values):
                 spectra, rho_s[a, b, c] = point_spectra(lat, kernel, h, coefficients, ratios,
-                                                        pots, zone_points)
+                                                        potentials=pots, points=zone_points)
                 pressures[a, b, :, c] = pressure(rho_s[a, b, c], ratios * rho_s[a, b, c],
                                                  coefficients.rho)
                 for p, pot in enumerate(pots):
