@@ -252,3 +252,4 @@ pairing_md:
     stride: 4000
     displacement_rms: 0.02
     skin: 0.3
+  drop_a_grad: 0.3            # fig14's drop (free_surfaces.drops) once per kernel at this a_grad

@@ -433,6 +433,10 @@ properties:
         items: {type: integer, minimum: 0}
       zone_points: {type: integer, minimum: 2, default: 24}
       run: {$ref: "#/$defs/md_run"}
+      drop_a_grad:
+        description: a_grad of fig14's drop run once per kernel (needs free_surfaces; left out, no drops)
+        type: number
+        minimum: 0
   lattice_dynamics:
     description: lattice dynamics (Hessian, phonons) and elastic constants of perfect lattices
     type: object

@@ -313,7 +313,8 @@ class PressureStability:
 @dataclass(frozen=True, kw_only=True)
 class PairingMD:
     """fig17: MD of compressed lattices (Φ_ρ at ρ0 = ratio ρ_s), kernel × ratio × seed,
-    beside the lattice dynamics of the same model (zone grid of zone_points²)."""
+    beside the lattice dynamics of the same model (zone grid of zone_points²); and, at
+    drop_a_grad (None: not run), fig14's drop for each kernel."""
 
     kernels: tuple[str, ...]
     lattice: str
@@ -324,6 +325,7 @@ class PairingMD:
     seeds: tuple[int, ...]
     zone_points: int
     run: MapRun
+    drop_a_grad: float | None = None
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -686,6 +688,9 @@ def check(study):
     if pairing is not None:
         check_box("pairing_md.cells", pairing.lattice, pairing.cells, pairing.h)
         check_stride("pairing_md.run", pairing.run.steps, pairing.run.stride)
+        if pairing.drop_a_grad is not None and study.free_surfaces is None:
+            raise refusal("pairing_md.drop_a_grad", "needs the free_surfaces section (its "
+                                                    "drops are run once per kernel)")
     if study.pressure_stability is not None:
         check_grid("pressure_stability.h", study.pressure_stability.h)
         check_grid("pressure_stability.rho0_ratio", study.pressure_stability.rho0_ratio)

@@ -104,7 +104,8 @@ TINY_CONFIG = {
     "pairing_md": {"kernels": ["smooth", "m4"], "lattice": "square", "cells": [7, 7],
                    "h": 3.0, "rho0_ratio": [0.8, 1.0], "seeds": [1, 2], "zone_points": 6,
                    "run": {"integrator": "rk4", "dt": 0.05, "steps": 2000, "stride": 2000,
-                           "displacement_rms": 0.02, "skin": 0.3}},
+                           "displacement_rms": 0.02, "skin": 0.3},
+                   "drop_a_grad": 1.0},
     "melting": {
         "threshold": 1.0,
         "report_thresholds": [0.1, 0.5, 1.0],

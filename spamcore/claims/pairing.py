@@ -59,4 +59,24 @@ def fig17_pairing(data):
               tolerance=where,
               passed=all(float(at_strongest.sel(kernel=k).max()) > 0
                          for k, neg in negative.items() if neg)),
+        *drop_claims(ds, negative),
     ]
+
+
+def drop_claims(ds, negative):
+    """Is pairing the cause of fig14's clumps: does the drop end as one body with every
+    kernel whose ŵ > 0?"""
+    if "drop_clusters" not in ds:
+        return []
+    clusters = {k: int(ds.drop_clusters.sel(kernel=k)) for k in negative}
+    return [Claim(id="drops_stay_one_body_without_negative_transform",
+                  claim="(our check) fig14's clumps come from pairing: with a kernel whose "
+                        "Fourier transform is positive the drop ends as one body",
+                  expected="1 cluster at the end for every kernel with ŵ > 0",
+                  measured={k: f"{clusters[k]} clusters, paired fraction "
+                               f"{float(ds.drop_paired_fraction.sel(kernel=k)):.2f}, ŵ "
+                               + ("turns negative" if negative[k] else "positive")
+                            for k in clusters},
+                  tolerance=f"fig14's drop ({ds.attrs['drop_particles']} particles) at "
+                            f"a_grad = {ds.attrs['drop_a_grad']:g}; bonds < 1.5 b",
+                  passed=all(c == 1 for k, c in clusters.items() if not negative[k]))]

@@ -4,8 +4,11 @@ Each point runs the perturbed perfect lattice with Φ_ρ at ρ0 = ratio × ρ_s 
 density, as `theory.pressure`: the same kernel, h, a_ρ and lattice on both sides), for a
 fixed time and several seeds, and measures at the end the paired fraction — the particles
 whose nearest neighbour is closer than half the lattice bond — and the rms bond change.
-Beside each point the lattice-dynamics verdict of the same model is recorded.
+Beside each point the lattice-dynamics verdict of the same model is recorded.  fig14's
+drop is run once per kernel too, and its clusters and pairs counted at the end.
 """
+
+import dataclasses
 
 import numpy as np
 import xarray as xr
@@ -14,7 +17,7 @@ from spamcore import io
 from spamcore.config import Scene
 from spamcore.core import analysis, dynamics, lattices, neighbours
 from spamcore.core.potentials import Coefficients
-from spamcore.studies import scenes
+from spamcore.studies import scenes, surfaces
 from spamcore.theory import lattice_dynamics, pressure
 
 PAIR_FRACTION = 0.5  # a neighbour closer than this × the bond length makes a pair
@@ -60,7 +63,25 @@ def run_point(scene):
             final, analysis.largest_energy_error(traj.total_energy))
 
 
-def study(settings, *, log=None):
+def drop_pairing(drops, kernel_names, a_grad, *, log=None):
+    """fig14's drop (a `Drops` setting) once per kernel at a_grad: (clusters, paired
+    fraction) at the end of each run — clusters of bonds shorter than 1.5 b, as fig14."""
+    b = lattices.lattice(drops.lattice).nearest_neighbour_distance
+    out = []
+    for kernel in kernel_names:
+        setting = dataclasses.replace(drops, kernel=kernel)
+        potential = surfaces.bulk_potential(drops.lattice, kernel, drops.h, a_grad)
+        final = surfaces.drop_run(setting, potential).positions[-1]
+        span = np.ptp(final, axis=0) + 4.0 * b  # an open box: no periodic images
+        out.append((surfaces.clusters(final, 1.5 * b),
+                    paired_fraction(final - final.min(axis=0) + 2.0 * b, span, b)))
+        if log is not None:
+            log(f"drop, {kernel}, a_grad={a_grad:g}: {out[-1][0]} clusters, paired "
+                f"{out[-1][1]:.2f}")
+    return out
+
+
+def study(settings, drops=None, *, log=None):
     """Dataset over (kernel, rho0_ratio, seed): paired_fraction, bond_change,
     max_energy_error; over (kernel, rho0_ratio): pressure and theory_verdict (the same
     model's lattice dynamics); positions (kernel, rho0_ratio, particle, xy) at the end of
@@ -110,6 +131,18 @@ def study(settings, *, log=None):
                            "1"),
         "positions": ("positions at the end of the first seed's run (unwrapped)", "l"),
     })
+    if drops is not None and settings.drop_a_grad is not None:
+        clumps = drop_pairing(drops, names, settings.drop_a_grad, log=log)
+        ds["drop_clusters"] = ("kernel", [c for c, _ in clumps])
+        ds["drop_paired_fraction"] = ("kernel", [p for _, p in clumps])
+        io.describe(ds, {
+            "drop_clusters": ("clusters (bonds < 1.5 b) at the end of fig14's drop run with "
+                              "this kernel", "1"),
+            "drop_paired_fraction": (f"particles of the drop whose nearest neighbour is "
+                                     f"closer than {PAIR_FRACTION:g} bond at the end", "1")})
+        ds.attrs.update(drop_a_grad=float(settings.drop_a_grad),
+                        drop_particles=int(drops.cells[0] * drops.cells[1]
+                                           * len(lattices.lattice(drops.lattice).basis)))
     ds["rho0_ratio"].attrs.update(long_name="rho0 / rho_s (< 1: compression)", units="1")
     run = settings.run
     ds.attrs.update(lattice=settings.lattice, cells="x".join(map(str, settings.cells)),

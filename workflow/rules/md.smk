@@ -105,6 +105,9 @@ rule pairing_md:
     conda:
         "../envs/spamcore.yaml"
     params:
-        args=lambda w: {"settings": STUDY.pairing_md},
+        args=lambda w: {
+            "settings": STUDY.pairing_md,
+            "drops": STUDY.free_surfaces and STUDY.free_surfaces.drops,
+        },
     script:
         "../scripts/pairing_md.py"
