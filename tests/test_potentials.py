@@ -46,7 +46,7 @@ def test_forces_are_minus_the_energy_gradient(lattice, kernel, terms):
     s = _system(lattice, h)
     pot = dynamics.DensityPotential(kernel, h, COEFFS[terms], rho0=1.01)
     _, force = pot.energy_and_forces(s.positions, s.box, s.masses)
-    eps = 1e-6
+    eps, scale = 1e-6, max(1.0, np.abs(force).max())
     rng = np.random.default_rng(0)
     for k in rng.choice(len(s.masses), 8, replace=False):
         for d in range(2):
@@ -55,7 +55,8 @@ def test_forces_are_minus_the_energy_gradient(lattice, kernel, terms):
             up = sum(pot.energy_and_forces(p, s.box, s.masses)[0].values())
             p[k, d] -= 2 * eps
             down = sum(pot.energy_and_forces(p, s.box, s.masses)[0].values())
-            assert force[k, d] == pytest.approx(-(up - down) / (2 * eps), abs=1e-9)
+            # central differences: round-off ~1e-16 |E| / eps, relative to the largest force
+            assert force[k, d] == pytest.approx(-(up - down) / (2 * eps), abs=1e-9 * scale)
 
 
 @pytest.mark.parametrize("lattice", lattices.LATTICES)
