@@ -65,6 +65,10 @@ def _thickness(ds):
                            "points changed beyond tolerance":
                                int((relative > THICKNESS_TOLERANCE).sum()),
                            "points": int(relative.size),
+                           **{f"changed beyond tolerance, {k}":
+                              f"{int((relative.sel(kernel=k) > THICKNESS_TOLERANCE).sum())} of "
+                              f"{int(relative.sel(kernel=k).size)}"
+                              for k in ds.kernel.values},
                            "largest spread over the starts":
                                float(ds.surface_energy_spread.max())},
                  tolerance=f"±{THICKNESS_TOLERANCE:.0%}", passed=worst <= THICKNESS_TOLERANCE,

@@ -57,7 +57,7 @@ def run_point(scene):
                              scene.stride, skin=scene.skin, raise_on_blowup=False)
     b = lattices.lattice(scene.lattice).nearest_neighbour_distance
     bi, bj = analysis.bonds(scene.lattice, start.lattice_sites, start.box)
-    final = traj.positions[-1]
+    final = np.mod(traj.positions[-1], start.box)  # wrapped into the box, for snapshots
     change = analysis.rms_bond_change(final[None], start.lattice_sites, start.box, bi, bj)
     return (paired_fraction(final, start.box, b), float(np.ravel(change)[0]) / b,
             final, analysis.largest_energy_error(traj.total_energy))
@@ -129,7 +129,8 @@ def study(settings, drops=None, *, log=None):
         "pressure": ("P = a_rho rho_s^2 (rho_s - rho0)", "E l-2"),
         "theory_verdict": ("lattice dynamics of the same model: frozen, floppy, unstable",
                            "1"),
-        "positions": ("positions at the end of the first seed's run (unwrapped)", "l"),
+        "positions": ("positions at the end of the first seed's run, wrapped into the "
+                      "periodic box", "l"),
     })
     if drops is not None and settings.drop_a_grad is not None:
         clumps = drop_pairing(drops, names, settings.drop_a_grad, log=log)

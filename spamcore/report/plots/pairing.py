@@ -42,5 +42,5 @@ def fig17_pairing(data):
                  f"t = {ds.attrs['duration']:g}; filled: lattice dynamics unstable",
                  fontsize=7)
     ax.set_ylim(-0.02, max(0.1, float(np.nanmax(ds.paired_fraction)) * 1.1))
-    ax.legend(frameon=False, fontsize=6, ncol=3)
+    ax.legend(frameon=False, fontsize=6, ncol=3, loc="upper left")
     return fig
