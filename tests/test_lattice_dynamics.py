@@ -12,27 +12,6 @@ POTENTIALS = {p: Coefficients(1.0, 1.0, 1.0).switched(p)
 SMALL = {"square": (6, 6), "triangular": (6, 4), "hexagonal": (4, 3)}
 
 
-@pytest.mark.parametrize("lattice", lattices.LATTICES)
-@pytest.mark.parametrize("potential", ["rho", "rho_grad_curv"])
-@pytest.mark.parametrize("kernel", list(kernels.KERNELS))
-def test_hessian_matches_finite_differences_of_forces(lattice, potential, kernel):
-    h, cells = 2.6, lattices.cells_for_range(lattice, 2.6)
-    start = system.perturbed_lattice(lattice, cells, 0.0, 0)
-    rho0 = dynamics.stress_free_rho0(start, kernel, h)
-    pot = dynamics.DensityPotential(kernel, h, POTENTIALS[potential], rho0)
-    hess = lattice_dynamics.hessian(lattice, cells, kernel, h, POTENTIALS[potential])
-    eps, sites = 1e-6, start.lattice_sites
-    for col in np.random.default_rng(1).choice(2 * len(sites), 6, replace=False):
-        k, d = divmod(col, 2)
-        pos = sites.copy()
-        pos[k, d] += eps
-        up = pot.energy_and_forces(pos, start.box, start.masses)[1]
-        pos[k, d] -= 2 * eps
-        down = pot.energy_and_forces(pos, start.box, start.masses)[1]
-        fd = -(up - down).ravel() / (2 * eps)
-        np.testing.assert_allclose(hess[:, col], fd, rtol=0, atol=1e-8 * np.abs(hess).max())
-
-
 def _fd_hessian_columns(pot, start, columns, eps=1e-6):
     """−∂F/∂r_col by central differences of the forces, one column per entry of columns."""
     sites = start.lattice_sites
@@ -46,6 +25,20 @@ def _fd_hessian_columns(pot, start, columns, eps=1e-6):
         down = pot.energy_and_forces(pos, start.box, start.masses)[1]
         out.append(-(up - down).ravel() / (2 * eps))
     return np.array(out).T
+
+
+@pytest.mark.parametrize("lattice", lattices.LATTICES)
+@pytest.mark.parametrize("potential", ["rho", "rho_grad_curv"])
+@pytest.mark.parametrize("kernel", list(kernels.KERNELS))
+def test_hessian_matches_finite_differences_of_forces(lattice, potential, kernel):
+    h, cells = 2.6, lattices.cells_for_range(lattice, 2.6)
+    start = system.perturbed_lattice(lattice, cells, 0.0, 0)
+    rho0 = dynamics.stress_free_rho0(start, kernel, h)
+    pot = dynamics.DensityPotential(kernel, h, POTENTIALS[potential], rho0)
+    hess = lattice_dynamics.hessian(lattice, cells, kernel, h, POTENTIALS[potential])
+    columns = np.random.default_rng(1).choice(2 * len(start.lattice_sites), 6, replace=False)
+    np.testing.assert_allclose(hess[:, columns], _fd_hessian_columns(pot, start, columns),
+                               rtol=0, atol=1e-8 * np.abs(hess).max())
 
 
 @pytest.mark.parametrize("lattice", lattices.LATTICES)

@@ -9,7 +9,7 @@ Input: the Datasets of `theory.pressure.sweep` and `theory.transforms.sweep`.
 
 import numpy as np
 
-from spamcore.claims import Claim, not_evaluated
+from spamcore.claims import Claim, intervals, not_evaluated
 from spamcore.core import kernels, lattices
 from spamcore.theory import pressure, transforms
 
@@ -18,14 +18,8 @@ IMAGES = 2  # k + n₁b₁ + n₂b₂ with |n| ≤ IMAGES: the images where ŵ m
 
 def _ranges(h, mask):
     """'2–2.5, 4' of the h values where mask holds (runs of consecutive grid points)."""
-    runs, start = [], None
-    for k, m in enumerate(list(mask) + [False]):
-        if m and start is None:
-            start = k
-        if not m and start is not None:
-            runs.append(f"{h[start]:g}" if start == k - 1 else f"{h[start]:g}–{h[k - 1]:g}")
-            start = None
-    return ", ".join(runs) or "none"
+    runs = intervals(h, mask)
+    return ", ".join(f"{a:g}" if a == b else f"{a:g}–{b:g}" for a, b in runs) or "none"
 
 
 def _compressed(ds):
