@@ -186,7 +186,7 @@ lattice_sum_convergence:
 free_surfaces:
   surface_tension:
     lattices: [square, triangular, hexagonal]
-    kernels: [lucy, smooth]
+    kernels: [lucy, smooth, m4, m6, wendland_c4, wendland_c6]  # one job per kernel
     h: [2.5, 3.0, 3.5, 4.0]
     a_grad: [0.0, 0.1, 0.3, 1.0, 3.0]
     thickness: 3.0        # slab thickness >= 3h; gamma is also found for a slab twice as thick

@@ -83,7 +83,7 @@ TINY_CONFIG = {
         "coefficients": {"rho": 1.0, "grad": 1.0},
     },
     "free_surfaces": {
-        "surface_tension": {"lattices": ["triangular"], "kernels": ["lucy"], "h": [3.0],
+        "surface_tension": {"lattices": ["triangular"], "kernels": ["lucy", "smooth"], "h": [3.0],
                             "a_grad": [0.0, 1.0], "thickness": 2.0, "ftol": 1e-8, "starts": 1,
                             "displacement_rms": 0.05},
         "drops": {"lattice": "square", "cells": [8, 8], "kernel": "lucy", "h": 3.0,

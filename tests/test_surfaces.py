@@ -1,5 +1,7 @@
 """Free surfaces: forces at the surface, the perfect slab's energy, relaxation, γ."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 import xarray as xr
@@ -178,3 +180,13 @@ def test_drop_rounds_with_the_gradient_term():
     traj = surfaces.drop_run(drops, potential)
     assert surfaces.shape_measures(traj.positions[-1], 1.0)["isoperimetric"] < 1.1 < 4 / np.pi
     assert traj.kinetic_energy[-1] < traj.kinetic_energy[0]
+
+
+def test_sweeps_run_per_kernel_join_into_the_sweep_over_every_kernel():
+    slabs = config.Slabs(lattices=("triangular",), kernels=("lucy", "m4"), h=(3.0,),
+                         a_grad=(0.0, 1.0), thickness=2.0, ftol=1e-8, starts=0,
+                         displacement_rms=0.05)
+    whole = surfaces.surface_tension_sweep(slabs)
+    joined = surfaces.join_kernels([surfaces.surface_tension_sweep(
+        dataclasses.replace(slabs, kernels=(k,))) for k in slabs.kernels])
+    xr.testing.assert_identical(joined, whole)

@@ -135,6 +135,11 @@ def surface_tension_sweep(slabs, mass=1.0):
     return ds
 
 
+def join_kernels(sweeps):
+    """The sweeps of `surface_tension_sweep`, one per kernel, as one Dataset over `kernel`."""
+    return xr.concat(sweeps, dim="kernel", combine_attrs="override")
+
+
 def surface_energy(lattice, kernel, h, a_grad, cells, *, gap=None, mass=1.0, ftol=1e-9,
                    starts=0, displacement_rms=0.05):
     """(γ, spread, residual force) of the slab of `cells`, γ per unit length of one surface.

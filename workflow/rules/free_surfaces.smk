@@ -1,10 +1,35 @@
 # Free surfaces: the surface tension the gradient potential supplies (fig13) and drops of
-# particles with and without it, with Laplace's law on relaxed discs (fig14).
+# particles with and without it, with Laplace's law on relaxed discs (fig14).  The slabs are
+# relaxed in one job per kernel (the sweep's longest part runs on both cores), then joined.
+
+import dataclasses
+
+SLABS = STUDY.free_surfaces.surface_tension
+
+
+rule surface_tension_kernel:
+    input:
+        code("surface_tension.py"),
+    output:
+        "results/data/surface_tension/{kernel}.nc",
+    log:
+        "logs/surface_tension/{kernel}.log",
+    benchmark:
+        benchmark_path("surface_tension/{kernel}")
+    wildcard_constraints:
+        kernel=alternatives(SLABS.kernels),
+    conda:
+        "../envs/spamcore.yaml"
+    params:
+        args=lambda w: {"slabs": dataclasses.replace(SLABS, kernels=(w.kernel,))},
+    script:
+        "../scripts/surface_tension.py"
 
 
 rule surface_tension:
     input:
-        code("surface_tension.py"),
+        slabs=dataset_paths(f"surface_tension/{k}" for k in SLABS.kernels),
+        code=code("surface_tension_join.py"),
     output:
         "results/data/surface_tension.nc",
     log:
@@ -14,9 +39,9 @@ rule surface_tension:
     conda:
         "../envs/spamcore.yaml"
     params:
-        args=lambda w: {"slabs": STUDY.free_surfaces.surface_tension},
+        args={"slabs": SLABS},
     script:
-        "../scripts/surface_tension.py"
+        "../scripts/surface_tension_join.py"
 
 
 rule drops:
@@ -34,7 +59,7 @@ rule drops:
         args=lambda w: {
             "drops": STUDY.free_surfaces.drops,
             "laplace": STUDY.free_surfaces.laplace,
-            "slabs": STUDY.free_surfaces.surface_tension,
+            "slabs": SLABS,
         },
     script:
         "../scripts/drops.py"

@@ -11,7 +11,8 @@ def fig13_surface_tension(data):
     to the highest of its relaxations' local minima; a column per lattice, a row per weight
     function (a_∇ on a symmetric-log axis, so that 0 shows)."""
     ds = data["surface_tension"]
-    fig, axes = style.subplots(ds.sizes["kernel"], ds.sizes["lattice"], 4.6, sharex=True,
+    fig, axes = style.subplots(ds.sizes["kernel"], ds.sizes["lattice"],
+                               1.0 + 1.8 * ds.sizes["kernel"], sharex=True,
                                squeeze=False)
     colours = plt.cm.viridis(np.linspace(0.0, 0.85, ds.sizes["h"]))
     for row, kernel in enumerate(ds.kernel.values):

@@ -1,0 +1,9 @@
+"""fig13: the slab sweeps of each kernel joined into one dataset over kernel."""
+
+from spamcore import io, jobs
+from spamcore.studies import surfaces
+
+log = jobs.setup_logging(snakemake.log[0])
+ds = surfaces.join_kernels([io.load_dataset(path) for path in snakemake.input.slabs])
+jobs.save_dataset(ds, snakemake.output[0], snakemake.params.args, snakemake.rule)
+log.info("%d kernels' slabs -> %s", ds.sizes["kernel"], snakemake.output[0])
