@@ -15,6 +15,7 @@ include: "workflow/rules/stability.smk"
 include: "workflow/rules/speed_accuracy.smk"
 include: "workflow/rules/free_surfaces.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/timeline.smk"
 
 
 report: "workflow/report/workflow.rst"

@@ -165,6 +165,7 @@ def finished(tiny_run, tmp_path):
 
 
 WALL_CLOCK = {"seconds_per_time_unit", "force_cost"}  # measured times, not results
+MEASURED = {"study_timeline.nc"}  # datasets of the run's own timing: the jobs, not their times
 
 
 def assert_same_datasets(reference, other):
@@ -176,7 +177,9 @@ def assert_same_datasets(reference, other):
                 as b:
             assert set(a.variables) == set(b.variables), path
             for name in a.variables:
-                if name in WALL_CLOCK:
+                if path.name in MEASURED:
+                    assert set(a.rule.values) == set(b.rule.values), path
+                elif name in WALL_CLOCK:
                     assert a[name].shape == b[name].shape
                 else:
                     np.testing.assert_array_equal(a[name].values, b[name].values,

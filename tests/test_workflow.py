@@ -1,6 +1,7 @@
 """End to end: the workflow on a tiny config, reruns, and refused configs."""
 
 import copy
+import csv
 import json
 import os
 import re
@@ -11,6 +12,7 @@ import threading
 import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 import xarray as xr
 from conftest import ROOT, TINY_CONFIG, assert_same_datasets, snakemake, write_config
@@ -78,8 +80,8 @@ def test_editing_the_h_grid_reruns_only_what_depends_on_it(finished):
     config["lattice_sums"]["h"]["count"] = 16
     write_config(finished, config)
     jobs = _jobs(snakemake(finished, "--dry-run").stdout)
-    assert jobs == ["lattice_sum_convergence", "lattice_sums", "plot", "validate",
-                    "validation_summary"]
+    assert jobs == ["lattice_sum_convergence", "lattice_sums", "plot", "study_timeline",
+                    "validate", "validation_summary"]
 
 
 def test_editing_one_scene_reruns_that_scene_only(finished):
@@ -87,8 +89,8 @@ def test_editing_one_scene_reruns_that_scene_only(finished):
     config["scenes"]["fig5_long"]["steps"] = 1200
     write_config(finished, config)
     out = snakemake(finished, "--dry-run").stdout
-    assert _jobs(out) == ["md_replica", "md_scene", "melting_table", "plot", "validate",
-                          "validation_summary"]
+    assert _jobs(out) == ["md_replica", "md_scene", "melting_table", "plot",
+                          "study_timeline", "validate", "validation_summary"]
     outputs = re.findall(r"^\s+output: (.*)$", out, re.M)
     md_outputs = [o for o in outputs if o.startswith("results/data/md/")]
     assert sorted(md_outputs) == ["results/data/md/fig5_long.nc",
@@ -106,9 +108,9 @@ def test_restyling_figures_recomputes_no_data(finished):
         path.write_bytes(original + b"\n# restyled\n")
         out = snakemake(work, "--dry-run").stdout
         path.write_bytes(original)
-        assert _jobs(out) == ["plot"], out
+        assert _jobs(out) == ["plot", "study_timeline"], out  # the timeline: after all
         outputs = re.findall(r"^\s+output: results/figures/(\w+)\.png", out, re.M)
-        assert sorted(outputs) == sorted(drawn)
+        assert sorted(outputs) == sorted({*drawn, "fig18_study_timeline"})
 
 
 BAD_CONFIGS = {  # each class of check once through Snakemake; every case: test_config.py
@@ -434,6 +436,30 @@ def test_free_surface_outputs(tiny_run):
         "fig13_surface_tension"]
     assert {"drop_rounds_with_gradient", "no_string_phase_with_gradient",
             "laplace_law"} <= ids["fig14_drops"]
+
+
+def test_study_timeline_has_every_job_of_the_run_on_its_core(tiny_run):
+    with xr.open_dataset(tiny_run / "results/data/study_timeline.nc") as ds:
+        rules = set(ds.rule.values)
+        assert {"lattice_sums", "md_scene", "stability_md", "plot", "validate",
+                "validation_summary"} <= rules
+        assert "study_timeline" not in rules  # it is made after every other job
+        benchmarks = list((tiny_run / "logs/benchmarks").rglob("*.tsv"))
+        assert ds.sizes["job"] == len(benchmarks) - 2  # but its own and fig18's
+        for var in ds.data_vars:
+            assert ds[var].attrs["units"] and ds[var].attrs["long_name"], var
+        for core in np.unique(ds.core):
+            on = ds.where(ds.core == core, drop=True).sortby("start")
+            ends = (on.start + on.duration).values
+            assert (on.start.values[1:] >= ends[:-1] - 1e-3).all()  # one job at a time
+        total = float(ds.duration.sum())
+    rows = list(csv.DictReader((tiny_run / "results/benchmarks/study.csv").open()))
+    assert {r["rule"] for r in rows} == rules
+    assert sum(float(r["seconds"]) for r in rows) == pytest.approx(total, abs=0.01 * len(rows))
+    seconds = [float(r["seconds"]) for r in rows]
+    assert seconds == sorted(seconds, reverse=True)  # the slowest rule first
+    for ext in ("png", "pdf"):
+        assert (tiny_run / f"results/figures/fig18_study_timeline.{ext}").stat().st_size > 10_000
 
 
 def test_browsable_report(tiny_run):

@@ -346,10 +346,20 @@ def _pairing_figures(study):
                            "model finds negative modes there, fig16).")]
 
 
+TIMELINE = Figure(
+    name="fig18_study_timeline", category=EXTENSIONS, subcategory=SPEED,
+    data=("study_timeline",), plot="timeline:fig18_study_timeline",
+    caption="**Fig. 18 (extension).** Where the study's time goes: every job of the last "
+            "Snakemake run against wall-clock time, a bar per job on the core it ran on, "
+            "coloured by rule (from the jobs' Snakemake benchmarks, logs/benchmarks/; made "
+            "after every other figure and table, so its own jobs are not on it). Right: each "
+            "rule's total seconds, as in results/benchmarks/study.csv.")
+
+
 def figures(study):
     """{name: Figure} of every figure and validation table the config makes."""
     entries = [*_lattice_sum_figures(), *_scene_figures(study), *_energy_check(study),
                *_section4_figures(study), *_curvature_figures(study), *_speed_figures(study),
                *_surface_figures(study), *_kernel_figures(study),
-               *_pressure_figures(study), *_pairing_figures(study)]
+               *_pressure_figures(study), *_pairing_figures(study), TIMELINE]
     return {f.name: f for f in entries}

@@ -75,8 +75,21 @@ def log_path(name):
     return f"logs/{name}.log"
 
 
-def benchmark_path(name):
-    return f"logs/benchmarks/{name}.tsv"
+BENCHMARKS = "logs/benchmarks"
+
+
+def benchmark_path(rule_name, job=None):
+    """logs/benchmarks/<rule>.tsv, or <rule>/<job>.tsv for a rule of many jobs (the first
+    component names the rule: fig18 reads it)."""
+    if job is None:
+        return f"{BENCHMARKS}/{rule_name}.tsv"
+    return f"{BENCHMARKS}/{rule_name}/{job}.tsv"
+
+
+def rule_threads():
+    """{rule: threads} of the rules that declare a fixed number of threads above 1."""
+    cores = {r.name: r.resources.get("_cores") for r in workflow.rules}
+    return {name: n for name, n in cores.items() if isinstance(n, int) and n > 1}
 
 
 def figure_caption(w):
@@ -107,6 +120,16 @@ def replica_paths():
     ]
     paths = [f"results/data/md/replicas/{s}/{c}_seed{n}.nc" for s, c, n in keys]
     return paths, keys
+
+
+def timeline_inputs():
+    """Every output of `all_outputs` but the figures drawn from the timeline itself."""
+    own = [name for name in PLOTTED if "study_timeline" in FIGURES[name].data]
+    return [
+        path
+        for path in all_outputs()
+        if not any(path.startswith(f"results/figures/{name}.") for name in own)
+    ]
 
 
 def all_outputs():

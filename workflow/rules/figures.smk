@@ -18,7 +18,7 @@ rule plot:
     log:
         log_path("plot_{figure}"),
     benchmark:
-        benchmark_path("plot_{figure}")
+        benchmark_path("plot", "{figure}")
     wildcard_constraints:
         figure=alternatives(PLOTTED),
     conda:
@@ -50,7 +50,7 @@ rule validate:
     log:
         log_path("validate_{figure}"),
     benchmark:
-        benchmark_path("validate_{figure}")
+        benchmark_path("validate", "{figure}")
     wildcard_constraints:
         figure=alternatives(VALIDATED),
     conda:

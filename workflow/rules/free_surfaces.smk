@@ -15,7 +15,7 @@ rule surface_tension_kernel:
     log:
         "logs/surface_tension/{kernel}.log",
     benchmark:
-        benchmark_path("surface_tension/{kernel}")
+        benchmark_path("surface_tension_kernel", "{kernel}")
     wildcard_constraints:
         kernel=alternatives(SLABS.kernels),
     conda:

@@ -10,7 +10,7 @@ rule md_scene:
     log:
         "logs/md/{scene}.log",
     benchmark:
-        benchmark_path("md/{scene}")
+        benchmark_path("md_scene", "{scene}")
     wildcard_constraints:
         scene=alternatives(STUDY.scenes),
     conda:
@@ -34,7 +34,7 @@ rule md_replica:
     log:
         "logs/md/replicas/{scene}/{nx}x{ny}_seed{seed}.log",
     benchmark:
-        benchmark_path("md/replicas/{scene}/{nx}x{ny}_seed{seed}")
+        benchmark_path("md_replica", "{scene}/{nx}x{ny}_seed{seed}")
     wildcard_constraints:
         scene=alternatives(STUDY.scenes),
         nx=r"\d+",

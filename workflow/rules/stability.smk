@@ -26,7 +26,7 @@ rule stability_md:
     log:
         "logs/stability_md/{point}.log",
     benchmark:
-        benchmark_path("stability_md/{point}")
+        benchmark_path("stability_md", "{point}")
     wildcard_constraints:
         point=alternatives(MAP_POINTS),
     conda:
