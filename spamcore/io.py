@@ -72,6 +72,8 @@ def save_figure(fig, paths, provenance=None):
 
 
 def load_dataset(path):
-    """A netCDF Dataset read fully into memory (the file is closed again)."""
+    """A netCDF Dataset read fully into memory (the file is closed again), without the file's
+    encoding: kept, a string variable's fixed width ('m4': 2 characters) would cut longer
+    labels joined to it by xr.concat when the result is written."""
     with xr.open_dataset(path) as ds:
-        return ds.load()
+        return ds.load().drop_encoding()

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from spamcore import config
+from spamcore import config, io
 from spamcore.claims import surfaces as surface_claims
 from spamcore.core import dynamics, kernels, lattices, system
 from spamcore.core.potentials import Coefficients
@@ -190,3 +190,14 @@ def test_sweeps_run_per_kernel_join_into_the_sweep_over_every_kernel():
     joined = surfaces.join_kernels([surfaces.surface_tension_sweep(
         dataclasses.replace(slabs, kernels=(k,))) for k in slabs.kernels])
     xr.testing.assert_identical(joined, whole)
+
+
+def test_joined_sweeps_read_from_files_keep_every_kernel_name(tmp_path):
+    sweeps = []
+    for k in ("m4", "wendland_c6"):
+        ds = xr.Dataset({"surface_energy": (("kernel", "h"), [[0.1, 0.2]])},
+                        coords={"kernel": [k], "h": [3.0, 4.0]})
+        io.write_dataset(ds, tmp_path / f"{k}.nc")
+        sweeps.append(io.load_dataset(tmp_path / f"{k}.nc"))
+    io.write_dataset(surfaces.join_kernels(sweeps), tmp_path / "joined.nc")
+    assert list(io.load_dataset(tmp_path / "joined.nc").kernel.values) == ["m4", "wendland_c6"]
