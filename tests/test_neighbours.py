@@ -59,3 +59,13 @@ def test_minimum_image_of_arrays_broadcasts_over_the_box():
     d = np.array([[[4.9, 5.1], [-9.5, 0.2]]])
     np.testing.assert_allclose(neighbours.minimum_image(d, np.array([10.0, 4.0])),
                                [[[4.9, 1.1], [0.5, 0.2]]], atol=1e-12)
+
+
+def test_a_clump_far_denser_than_the_box_average_is_listed_in_full():
+    """The pair arrays are sized for a uniform density; a clump needs them grown."""
+    rng = np.random.default_rng(3)
+    pos = np.vstack([rng.uniform(0.0, 40.0, (20, 2)), 20.0 + rng.uniform(0.0, 0.5, (80, 2))])
+    box = np.array([40.0, 40.0])
+    i, j = neighbours.pair_list(pos, box, 3.0)
+    assert i.size >= 3160  # the clump alone: 80 · 79 / 2, beyond the first size (196)
+    assert sorted(zip(i, j)) == sorted(zip(*neighbours.brute_force_pair_list(pos, box, 3.0)))

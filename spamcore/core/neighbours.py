@@ -63,11 +63,11 @@ def _bin(pos, box, ncx, ncy):
 
 
 @njit(cache=True)
-def _pairs(pos, box, cutoff, store, ii, jj):
-    """Count (store=False) or write (store=True) the pairs i < j within the cutoff."""
-    ncx = max(1, int(box[0] // cutoff))
-    ncy = max(1, int(box[1] // cutoff))
-    cell, start, order = _bin(pos, box, ncx, ncy)
+def _fill_pairs(pos, box, cutoff, cells, xs, ys, ii, jj):
+    """Write the pairs i < j within the cutoff into ii, jj; return their count, or −1 when
+    ii is too short.  cells = (ncx, ncy, cell, start, order) of `_bin`; xs, ys: the
+    coordinates in cell order, so that a cell's particles are read from consecutive memory."""
+    ncx, ncy, cell, start, order = cells
     offx = _cell_offsets(ncx)
     offy = _cell_offsets(ncy)
     rc2 = cutoff * cutoff
@@ -76,6 +76,7 @@ def _pairs(pos, box, cutoff, store, ii, jj):
     for i in range(pos.shape[0]):
         cx = cell[i] % ncx
         cy = cell[i] // ncx
+        xi, yi = pos[i, 0], pos[i, 1]
         for ox in offx:
             for oy in offy:
                 c = (cx + ox) % ncx + ncx * ((cy + oy) % ncy)
@@ -83,12 +84,13 @@ def _pairs(pos, box, cutoff, store, ii, jj):
                     j = order[s]
                     if j <= i:
                         continue
-                    dx = minimum_image(pos[i, 0] - pos[j, 0], lx)
-                    dy = minimum_image(pos[i, 1] - pos[j, 1], ly)
+                    dx = minimum_image(xi - xs[s], lx)
+                    dy = minimum_image(yi - ys[s], ly)
                     if dx * dx + dy * dy < rc2:
-                        if store:
-                            ii[count] = i
-                            jj[count] = j
+                        if count == ii.size:
+                            return -1
+                        ii[count] = i
+                        jj[count] = j
                         count += 1
     return count
 
@@ -98,15 +100,25 @@ def pair_list(positions, box, cutoff):
     """Index arrays (i, j), i < j, of all pairs with minimum-image distance r_ij < cutoff;
     positions (N, 2) and box (2,) float64 arrays.
 
-    Cost O(N): particles are binned into cells no shorter than the cutoff and only
-    neighbouring cells are searched.
+    Cost O(N), one pass: particles are binned into cells no shorter than the cutoff and
+    only neighbouring cells are searched.  The arrays are first sized for 1.5 × the pairs
+    of a uniform density, N² π rc² / (2 L_x L_y), and doubled in the rare case that is short.
     """
-    dummy = np.empty(0, dtype=np.int64)
-    n = _pairs(positions, box, cutoff, False, dummy, dummy)
-    ii = np.empty(n, dtype=np.int64)
-    jj = np.empty(n, dtype=np.int64)
-    _pairs(positions, box, cutoff, True, ii, jj)
-    return ii, jj
+    n = positions.shape[0]
+    ncx = max(1, int(box[0] // cutoff))
+    ncy = max(1, int(box[1] // cutoff))
+    cell, start, order = _bin(positions, box, ncx, ncy)
+    xs = positions[order, 0].copy()
+    ys = positions[order, 1].copy()
+    size = int(0.75 * np.pi * cutoff * cutoff * n * n / (box[0] * box[1])) + 64
+    while True:
+        ii = np.empty(size, dtype=np.int64)
+        jj = np.empty(size, dtype=np.int64)
+        count = _fill_pairs(positions, box, cutoff, (ncx, ncy, cell, start, order), xs, ys,
+                            ii, jj)
+        if count >= 0:
+            return ii[:count].copy(), jj[:count].copy()
+        size *= 2
 
 
 def brute_force_pair_list(positions, box, cutoff):
