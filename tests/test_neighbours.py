@@ -68,4 +68,4 @@ def test_a_clump_far_denser_than_the_box_average_is_listed_in_full():
     box = np.array([40.0, 40.0])
     i, j = neighbours.pair_list(pos, box, 3.0)
     assert i.size >= 3160  # the clump alone: 80 · 79 / 2, beyond the first size (196)
-    assert sorted(zip(i, j)) == sorted(zip(*neighbours.brute_force_pair_list(pos, box, 3.0)))
+    assert _as_set(i, j) == _as_set(*neighbours.brute_force_pair_list(pos, box, 3.0))
