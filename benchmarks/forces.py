@@ -6,8 +6,9 @@ us_per_particle_eval, ...), neighbours.csv and forces.md (the ratios) and prints
 
 The scene: the fig4 perturbed honeycomb (displacements 0.02), h = 3, from its 4 x 3 box to
 about 60 000 particles, pair lists of cutoff h + skin.  Codes, all single thread:
-* spamcore: `potentials.forces` (numba; the kernels are serial, so there is no thread
-  scaling to show); also a velocity-Verlet step (`integrators.advance`);
+* spamcore: `potentials.forces` (numba, one thread); also a velocity-Verlet step
+  (`integrators.advance`); and where the pair list is long enough for the parallel passes
+  (N ≥ 12 288), both on 1 and 2 threads (threads.csv);
 * numpy_reference: `numpy_reference.py`, all pairs by dense NumPy arrays (up to 3072
   particles; Φ_ρ and Φ_ρ + Φ_∇ρ);
 * lammps: Φ_ρ as an eam/alloy table (`lammps_eam.py`, 20 000 points), the pair time of a
@@ -22,6 +23,7 @@ import sys
 import tempfile
 from pathlib import Path
 
+import numba
 import numpy as np
 from scipy.spatial import cKDTree
 
@@ -47,7 +49,7 @@ class Scene:
 
     def __init__(self, cells, kernel, terms):
         self.start = system.perturbed_lattice("hexagonal", cells, 0.02, 1, MASS)
-        self.kernel, self.n = kernel, len(self.start.masses)
+        self.kernel, self.terms, self.n = kernel, terms, len(self.start.masses)
         rho0 = dynamics.stress_free_rho0(self.start, kernel, H)
         a_grad, a_curv = TERMS[terms]
         self.pot = dynamics.DensityPotential(kernel, H, Coefficients(1.0, a_grad, a_curv), rho0)
@@ -127,6 +129,26 @@ def kdtree_pairs(pos, box, cutoff):
     return cKDTree(np.mod(pos, box), boxsize=box).query_pairs(cutoff, output_type="ndarray")
 
 
+def thread_rows(scene, most=2):
+    """The Φ_ρ evaluation and velocity-Verlet step of a scene on 1 … `most` threads (its
+    pair list is long enough for the parallel passes), and the speed-up over one."""
+    rows = []
+    for threads in range(1, most + 1):
+        numba.set_num_threads(threads)
+        rows.append({"code": "spamcore", "potential": scene.terms, "kernel": scene.kernel,
+                     "n_particles": scene.n, "threads": threads,
+                     "us_per_particle_eval": scene.us_eval(),
+                     "us_per_particle_step": scene.us_verlet_step()})
+    numba.set_num_threads(1)
+    serial = 1e6 * best_time(lambda: potentials.serial_forces(*scene.args)) / scene.n
+    for r in rows:
+        r["eval_speedup"] = rows[0]["us_per_particle_eval"] / r["us_per_particle_eval"]
+        r["step_speedup"] = rows[0]["us_per_particle_step"] / r["us_per_particle_step"]
+        r["us_per_particle_eval_serial"] = serial
+        r["speedup_over_serial"] = serial / r["us_per_particle_eval"]
+    return rows
+
+
 def neighbour_rows(scene):
     s = scene.start
     return [{"code": code, "n_particles": scene.n, "cutoff": H + SKIN,
@@ -141,8 +163,9 @@ def main(quick=False, use_lammps=True):
     lammps = lammps_eam.import_lammps() if use_lammps else None
     if use_lammps and lammps is None:
         print("LAMMPS is not installed (pip install -e '.[bench]'); its rows are skipped")
+    numba.set_num_threads(1)  # single thread but for the thread-scaling rows
     Scene(CELLS[0], "lucy", "rho_grad").us_verlet_step()  # warm up: JIT caches, CPU clocks
-    rows, search = [], []
+    rows, search, scaling = [], [], []
     with tempfile.TemporaryDirectory() as workdir:
         for cells in CELLS[:4] if quick else CELLS:
             for kernel in KERNELS:
@@ -157,7 +180,11 @@ def main(quick=False, use_lammps=True):
                                                max(20, 400_000 // scene.n)))
                     print(rows[-1])
             search += neighbour_rows(Scene(cells, "lucy", "rho"))
-    write(rows, search)
+            big = Scene(cells, "lucy", "rho")
+            if big.ii.size >= potentials.PARALLEL_PAIRS and numba.config.NUMBA_NUM_THREADS > 1:
+                scaling += thread_rows(big)
+                print(scaling[-1])
+    write(rows, search, scaling)
 
 
 def write_csv(path, rows):
@@ -184,7 +211,21 @@ def _ratio(a, b):
     return None if a is None or b is None else a / b
 
 
-def markdown(rows, search):
+def scaling_lines(scaling):
+    lines = ["", "## Two threads (Φρ, Lucy; the parallel passes, from "
+             f"{potentials.PARALLEL_PAIRS} pairs on)", "",
+             "| N | threads | µs per particle per evaluation | speed-up | over the serial "
+             "passes | µs per particle per Verlet step | speed-up |",
+             "|---|---|---|---|---|---|---|"]
+    for r in scaling:
+        lines.append(f"| {r['n_particles']} | {r['threads']} | "
+                     f"{_fmt(r['us_per_particle_eval'])} | {_fmt(r['eval_speedup'], 2)} | "
+                     f"{_fmt(r['speedup_over_serial'], 2)} | "
+                     f"{_fmt(r['us_per_particle_step'])} | {_fmt(r['step_speedup'], 2)} |")
+    return lines
+
+
+def markdown(rows, search, scaling=()):
     machine = (f"{platform.machine()}, {platform.processor() or 'cpu'}, Python "
                f"{platform.python_version()}, single thread")
     lines = [f"# Force evaluation per particle ({machine})", "",
@@ -221,17 +262,20 @@ def markdown(rows, search):
         t = {r["code"]: r["us_per_particle_search"] for r in search if r["n_particles"] == n}
         lines.append(f"| {n} | {_fmt(t.get('spamcore_cell_list'))} | "
                      f"{_fmt(t.get('scipy_ckdtree'))} |")
+    lines += scaling_lines(scaling) if scaling else []
     diffs = [r["force_rel_diff"] for r in rows if "force_rel_diff" in r]
     lines += ["", f"Largest force disagreement of a reference with spamcore: "
               f"{max(diffs):.1e} (relative to max |F|)." if diffs else ""]
     return "\n".join(lines) + "\n"
 
 
-def write(rows, search):
+def write(rows, search, scaling=()):
     OUT.mkdir(parents=True, exist_ok=True)
     write_csv(OUT / "forces.csv", rows)
     write_csv(OUT / "neighbours.csv", search)
-    text = markdown(rows, search)
+    if scaling:
+        write_csv(OUT / "threads.csv", scaling)
+    text = markdown(rows, search, scaling)
     (OUT / "forces.md").write_text(text)
     print(text)
 

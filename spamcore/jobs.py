@@ -4,11 +4,15 @@ import json
 import logging
 import sys
 
+import numba
+
 from spamcore import io, provenance
 
 
-def setup_logging(log_path=None):
-    """Log INFO and above to the job's log file (or to stderr without one)."""
+def setup_logging(log_path=None, threads=1):
+    """Log INFO and above to the job's log file (or to stderr without one); numba's parallel
+    loops use `threads` threads (the job's `threads:`)."""
+    numba.set_num_threads(max(1, min(int(threads), numba.config.NUMBA_NUM_THREADS)))
     kwargs = {"filename": log_path} if log_path else {"stream": sys.stderr}
     logging.basicConfig(level=logging.INFO, force=True,
                         format="%(asctime)s %(levelname)s %(name)s: %(message)s", **kwargs)

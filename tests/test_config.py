@@ -2,6 +2,7 @@
 
 import copy
 import dataclasses
+import os
 import re
 
 import numpy as np
@@ -250,3 +251,14 @@ def test_jobs_that_would_exceed_the_machine_are_warned_of():
     big = _with(("scenes", "fig4", "stride"), 1)
     lines = estimates.warnings(_study(big), memory=2**20)
     assert any("md_scene fig4 needs about" in ln and "a longer stride" in ln for ln in lines)
+
+
+def test_only_scenes_with_pair_lists_long_enough_for_the_parallel_passes_take_threads():
+    from spamcore.core import potentials
+    from spamcore.studies import estimates
+
+    study = _study(TINY_CONFIG)
+    assert {estimates.scene_threads(s) for s in study.scenes.values()} == {1}
+    big = dataclasses.replace(study.scenes["fig4"], cells=(64, 48))  # 12 288 particles
+    assert 0.5 * 12288 * np.pi * big.h**2 >= potentials.PARALLEL_PAIRS
+    assert estimates.scene_threads(big) == min(potentials.CHUNKS, os.cpu_count())

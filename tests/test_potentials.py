@@ -1,9 +1,10 @@
 """Density and gradient forces: finite differences, Newton's third law, brute force."""
 
+import numba
 import numpy as np
 import pytest
 
-from spamcore.core import dynamics, kernels, lattices, system
+from spamcore.core import dynamics, kernels, lattices, neighbours, potentials, system
 from spamcore.core.potentials import Coefficients
 
 COEFFS = {"rho": Coefficients(1.0, 0.0, 0.0), "grad": Coefficients(0.0, 1.0, 0.0),
@@ -106,3 +107,53 @@ def test_a_potential_label_switches_its_terms_on():
     assert c.switched("rho_curv").array().tolist() == [0.7, 0.0, 0.9]
     with pytest.raises(ValueError, match="potential must be one of"):
         c.switched("grad")
+
+
+@pytest.fixture(scope="module")
+def large_scene():
+    """A perturbed honeycomb with more than PARALLEL_PAIRS pairs: the parallel passes."""
+    start = system.perturbed_lattice("hexagonal", (48, 40), 0.05, 3, 1.0)
+    ii, jj = neighbours.pair_list(start.positions, start.box, 3.3)
+    assert ii.size >= potentials.PARALLEL_PAIRS
+    rho0 = dynamics.stress_free_rho0(start, "m4", 3.0)
+    return start, ii, jj, rho0
+
+
+def _forces(scene, terms, compute):
+    start, ii, jj, rho0 = scene
+    force = np.empty_like(start.positions)
+    energies = compute(start.positions, start.box, start.masses, ii, jj,
+                       kernels.kernel("m4").id, 3.0, np.array(terms), 0.97 * rho0, force,
+                       potentials.pair_workspace(ii.size))
+    return force, np.array(energies)
+
+
+@pytest.mark.parametrize("terms", [(1.0, 0.0, 0.0), (1.0, 0.5, 0.3)])
+def test_parallel_passes_equal_the_serial_ones_to_round_off(large_scene, terms):
+    force, energies = _forces(large_scene, terms, potentials.forces)
+    serial_force, serial_energies = _forces(large_scene, terms, potentials.serial_forces)
+    assert np.abs(force - serial_force).max() <= 1e-12 * np.abs(serial_force).max()
+    np.testing.assert_allclose(energies, serial_energies, rtol=1e-12)
+
+
+def test_parallel_forces_do_not_depend_on_the_number_of_threads(large_scene):
+    threads = numba.get_num_threads()
+    try:
+        numba.set_num_threads(1)
+        one = _forces(large_scene, (1.0, 0.5, 0.3), potentials.forces)
+        numba.set_num_threads(numba.config.NUMBA_NUM_THREADS)
+        every = _forces(large_scene, (1.0, 0.5, 0.3), potentials.forces)
+    finally:
+        numba.set_num_threads(threads)
+    np.testing.assert_array_equal(one[0], every[0])
+    np.testing.assert_array_equal(one[1], every[1])
+
+
+def test_small_systems_take_the_serial_passes_bit_for_bit():
+    start = system.perturbed_lattice("square", (8, 8), 0.05, 2, 1.0)
+    scene = (start, *neighbours.pair_list(start.positions, start.box, 3.3),
+             dynamics.stress_free_rho0(start, "m4", 3.0))
+    force, energies = _forces(scene, (1.0, 0.5, 0.3), potentials.forces)
+    serial_force, serial_energies = _forces(scene, (1.0, 0.5, 0.3), potentials.serial_forces)
+    np.testing.assert_array_equal(force, serial_force)
+    np.testing.assert_array_equal(energies, serial_energies)

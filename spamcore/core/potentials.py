@@ -28,7 +28,7 @@ rho, rho_grad, rho_curv, rho_grad_curv) names the terms switched on.
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 from spamcore.core import kernels
 from spamcore.core.neighbours import minimum_image
@@ -36,6 +36,8 @@ from spamcore.core.neighbours import minimum_image
 TERMS = ("rho", "grad", "curv")  # order of the coefficients and of the energies returned
 POTENTIALS = ("rho", "rho_grad", "rho_curv", "rho_grad_curv")  # the terms switched on
 GEO = 7  # rows of the per-pair scratch: e_x, e_y, w′, w′/r, s = w″ − w′/r, s′, 1/r
+PARALLEL_PAIRS = 100_000  # from this many pairs (about 6000 particles at h = 3) the passes
+CHUNKS = 2  # run in this many chunks of pairs, in parallel: results independent of threads
 
 
 @dataclass(frozen=True)
@@ -65,23 +67,20 @@ def pair_workspace(npairs):
 
 
 @njit(cache=True)
-def _pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_grad, with_curv):
-    """ρ_i and (if with_grad) ∇ρ_i, (if with_curv) the curvatures A_i, B_i, in one pass
-    over the pairs.
+def _add_pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_grad, with_curv, lo, hi,
+                   rho, grad, curv):
+    """Add the pairs lo ≤ p < hi to ρ_i and (if with_grad) ∇ρ_i, (if with_curv) the
+    curvatures A_i, B_i (arrays updated in place).
 
     Stores per pair p in geo[:, p] what the force pass needs (rows of GEO; a row per
     quantity, so that a pass reads only the rows its terms use), so that
     H v = (w′/r) v + s e (e·v); a pair beyond the range (r ≥ h: w and its derivatives
     vanish) gets w′ = 0 and is skipped by the force pass.
     """
-    n = masses.size
     w0 = kernels.derivatives(kid, 0.0, h)[0]
-    rho = masses * w0
-    grad = np.zeros((n, 2))
-    curv = np.zeros((n, 2))  # A = ρ_xx − ρ_yy, B = 2 ρ_xy
     h2 = h * h
     lx, ly = box[0], box[1]
-    for p in range(ii.size):
+    for p in range(lo, hi):
         i, j = ii[p], jj[p]
         x = minimum_image(pos[i, 0] - pos[j, 0], lx)
         y = minimum_image(pos[i, 1] - pos[j, 1], ly)
@@ -122,25 +121,13 @@ def _pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_grad, with_curv):
             curv[i, 1] += mj * b
             curv[j, 0] += mi * a
             curv[j, 1] += mi * b
-    return rho, grad, curv
 
 
 @njit(cache=True)
-def forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, geo):
-    """Write −∂Φ/∂r_i into `force` (N, 2); return the energies (Φ_ρ, Φ_∇ρ, Φ_∇∇ρ).
-
-    coeffs = (a_ρ, a_∇, a_c); geo: scratch (GEO, ≥ len(ii)), see `pair_workspace`.
-    An exactly coincident pair (r = 0, which a minimiser can reach by symmetry when surface
-    particles pair up) adds its density but no force: w′(0) = 0 makes its Φ_ρ force vanish,
-    its Φ_∇∇ρ force has no limit there, and its Φ_∇ρ force a_∇ w″(0)(m_j∇ρ_i − m_i∇ρ_j) is
-    left out.
-    """
+def _add_pair_forces(ii, jj, masses, coeffs, drho, grad, curv, geo, lo, hi, force):
+    """Add the forces of the pairs lo ≤ p < hi to `force` (see `forces`)."""
     a_rho, a_grad, a_curv = coeffs[0], coeffs[1], coeffs[2]
-    rho, grad, curv = _pair_sums(pos, box, masses, ii, jj, kid, h, geo, a_grad != 0.0,
-                                 a_curv != 0.0)
-    drho = rho - rho0
-    force[:] = 0.0
-    for p in range(ii.size):
+    for p in range(lo, hi):
         w1 = geo[2, p]
         if w1 == 0.0:  # beyond the range
             continue
@@ -169,8 +156,112 @@ def forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, geo):
         force[i, 1] -= fy
         force[j, 0] += fx
         force[j, 1] += fy
-    return (0.5 * a_rho * np.sum(drho * drho), 0.5 * a_grad * np.sum(grad * grad),
-            0.5 * a_curv * np.sum(curv * curv))
+
+
+@njit(cache=True)
+def _chunk_bounds(npairs):
+    """Pair index bounds of the CHUNKS chunks (CHUNKS + 1 values, as even as can be)."""
+    return (np.arange(CHUNKS + 1) * npairs) // CHUNKS
+
+
+@njit(cache=True, parallel=True)
+def _chunked_pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_grad, with_curv):
+    """`_pair_sums` over CHUNKS chunks of pairs in parallel, each into its own arrays,
+    added up in chunk order (the same result for any number of threads)."""
+    n = masses.size
+    bounds = _chunk_bounds(ii.size)
+    rho = np.zeros((CHUNKS, n))
+    grad = np.zeros((CHUNKS, n if with_grad else 0, 2))  # only the sums a term needs
+    curv = np.zeros((CHUNKS, n if with_curv else 0, 2))
+    for c in prange(CHUNKS):
+        _add_pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_grad, with_curv,
+                       bounds[c], bounds[c + 1], rho[c], grad[c], curv[c])
+    total_rho = masses * kernels.derivatives(kid, 0.0, h)[0]
+    total_grad = np.zeros((n, 2))
+    total_curv = np.zeros((n, 2))
+    for c in range(CHUNKS):
+        total_rho += rho[c]
+        if with_grad:
+            total_grad += grad[c]
+        if with_curv:
+            total_curv += curv[c]
+    return total_rho, total_grad, total_curv
+
+
+@njit(cache=True, parallel=True)
+def _chunked_pair_forces(ii, jj, masses, coeffs, drho, grad, curv, geo, force):
+    """`_add_pair_forces` over CHUNKS chunks in parallel, each into its own array, added up
+    in chunk order into `force`."""
+    bounds = _chunk_bounds(ii.size)
+    parts = np.zeros((CHUNKS, masses.size, 2))
+    for c in prange(CHUNKS):
+        _add_pair_forces(ii, jj, masses, coeffs, drho, grad, curv, geo, bounds[c],
+                         bounds[c + 1], parts[c])
+    force[:] = 0.0
+    for c in range(CHUNKS):
+        force += parts[c]
+
+
+@njit(cache=True)
+def _serial_pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_grad, with_curv):
+    n = masses.size
+    rho = masses * kernels.derivatives(kid, 0.0, h)[0]
+    grad = np.zeros((n, 2))
+    curv = np.zeros((n, 2))  # A = ρ_xx − ρ_yy, B = 2 ρ_xy
+    _add_pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_grad, with_curv, 0, ii.size,
+                   rho, grad, curv)
+    return rho, grad, curv
+
+
+@njit(cache=True)
+def _pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_grad, with_curv):
+    """ρ_i and (if with_grad) ∇ρ_i, (if with_curv) the curvatures A_i, B_i, in one pass
+    over the pairs (`_add_pair_sums`); from PARALLEL_PAIRS pairs on, in CHUNKS chunks that
+    run in parallel."""
+    if ii.size >= PARALLEL_PAIRS:
+        return _chunked_pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_grad,
+                                  with_curv)
+    return _serial_pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_grad, with_curv)
+
+
+@njit(cache=True)
+def _energies(coeffs, drho, grad, curv):
+    """(Φ_ρ, Φ_∇ρ, Φ_∇∇ρ) from ρ_i − ρ0, ∇ρ_i and (A_i, B_i)."""
+    return (0.5 * coeffs[0] * np.sum(drho * drho), 0.5 * coeffs[1] * np.sum(grad * grad),
+            0.5 * coeffs[2] * np.sum(curv * curv))
+
+
+@njit(cache=True)
+def forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, geo):
+    """Write −∂Φ/∂r_i into `force` (N, 2); return the energies (Φ_ρ, Φ_∇ρ, Φ_∇∇ρ).
+
+    coeffs = (a_ρ, a_∇, a_c); geo: scratch (GEO, ≥ len(ii)), see `pair_workspace`.
+    An exactly coincident pair (r = 0, which a minimiser can reach by symmetry when surface
+    particles pair up) adds its density but no force: w′(0) = 0 makes its Φ_ρ force vanish,
+    its Φ_∇∇ρ force has no limit there, and its Φ_∇ρ force a_∇ w″(0)(m_j∇ρ_i − m_i∇ρ_j) is
+    left out.  From PARALLEL_PAIRS pairs on, both passes run in CHUNKS chunks on the
+    threads numba has (`numba.set_num_threads`); the result does not depend on how many,
+    and equals `serial_forces`'s to round-off.
+    """
+    if ii.size < PARALLEL_PAIRS:
+        return serial_forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, geo)
+    rho, grad, curv = _chunked_pair_sums(pos, box, masses, ii, jj, kid, h, geo,
+                                         coeffs[1] != 0.0, coeffs[2] != 0.0)
+    drho = rho - rho0
+    _chunked_pair_forces(ii, jj, masses, coeffs, drho, grad, curv, geo, force)
+    return _energies(coeffs, drho, grad, curv)
+
+
+@njit(cache=True)
+def serial_forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, geo):
+    """`forces` in one pass of each kind over all pairs, whatever their number: the
+    reference of the parallel passes."""
+    rho, grad, curv = _serial_pair_sums(pos, box, masses, ii, jj, kid, h, geo,
+                                        coeffs[1] != 0.0, coeffs[2] != 0.0)
+    drho = rho - rho0
+    force[:] = 0.0
+    _add_pair_forces(ii, jj, masses, coeffs, drho, grad, curv, geo, 0, ii.size, force)
+    return _energies(coeffs, drho, grad, curv)
 
 
 @njit(cache=True)

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from spamcore.core import integrators, lattices
+from spamcore.core import integrators, lattices, potentials
 
 SECONDS_PER_PAIR = 1.2e-8
 HOUR = 3600.0
@@ -38,6 +38,16 @@ def run_seconds(n, h, integrator, steps):
     """Time of `steps` steps of n particles: evaluations × n × πh² × SECONDS_PER_PAIR."""
     evaluations = integrators.integrator(integrator).evaluations * steps + 1
     return evaluations * n * np.pi * h * h * SECONDS_PER_PAIR
+
+
+def scene_threads(scene):
+    """Threads an MD scene can use: its pair list, n πh²/2 pairs at number density 1, is
+    split into potentials.CHUNKS parallel chunks from potentials.PARALLEL_PAIRS pairs on
+    (the results do not depend on the threads); below that it runs on one."""
+    pairs = 0.5 * particles(scene.lattice, scene.cells) * np.pi * scene.h**2
+    if pairs < potentials.PARALLEL_PAIRS:
+        return 1
+    return min(potentials.CHUNKS, os.cpu_count() or 1)
 
 
 def frame_bytes(n, frames):

@@ -86,12 +86,6 @@ def benchmark_path(rule_name, job=None):
     return f"{BENCHMARKS}/{rule_name}/{job}.tsv"
 
 
-def rule_threads():
-    """{rule: threads} of the rules that declare a fixed number of threads above 1."""
-    cores = {r.name: r.resources.get("_cores") for r in workflow.rules}
-    return {name: n for name, n in cores.items() if isinstance(n, int) and n > 1}
-
-
 def figure_caption(w):
     """Param of a plot job: its caption in the report, with its validation entries (read
     when the report is built; not a rerun trigger)."""
@@ -108,6 +102,20 @@ def outcome():
             if f.claims
         ]
     )
+
+
+def replica_scene(w):
+    """The config.Scene of a replica job."""
+    return STUDY.replica(w.scene, (int(w.nx), int(w.ny)), int(w.seed))
+
+
+def scene_threads(w):
+    """Threads of an MD scene's job (more than one for a scene big enough to use them)."""
+    return estimates.scene_threads(STUDY.scenes[w.scene])
+
+
+def replica_threads(w):
+    return estimates.scene_threads(replica_scene(w))
 
 
 def replica_paths():

@@ -11,6 +11,7 @@ rule md_scene:
         "logs/md/{scene}.log",
     benchmark:
         benchmark_path("md_scene", "{scene}")
+    threads: scene_threads
     wildcard_constraints:
         scene=alternatives(STUDY.scenes),
     conda:
@@ -35,6 +36,7 @@ rule md_replica:
         "logs/md/replicas/{scene}/{nx}x{ny}_seed{seed}.log",
     benchmark:
         benchmark_path("md_replica", "{scene}/{nx}x{ny}_seed{seed}")
+    threads: replica_threads
     wildcard_constraints:
         scene=alternatives(STUDY.scenes),
         nx=r"\d+",
@@ -45,7 +47,7 @@ rule md_replica:
     params:
         args=lambda w: {
             "name": w.scene,
-            "scene": STUDY.replica(w.scene, (int(w.nx), int(w.ny)), int(w.seed)),
+            "scene": replica_scene(w),
             "thresholds": STUDY.melting.thresholds,
             "replica": True,
         },

@@ -19,7 +19,6 @@ rule study_timeline:
         args=lambda w: {
             "benchmarks": BENCHMARKS,
             "cores": workflow.cores,
-            "threads": rule_threads(),
         },
     script:
         "../scripts/study_timeline.py"

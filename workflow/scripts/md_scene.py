@@ -9,7 +9,7 @@ from spamcore import jobs
 from spamcore.core import dynamics
 from spamcore.studies import scenes
 
-log = jobs.setup_logging(snakemake.log[0])
+log = jobs.setup_logging(snakemake.log[0], snakemake.threads)
 args = snakemake.params.args
 name, scene, thresholds = args["name"], args["scene"], args["thresholds"]
 log.info("scene %s: %s", name, scene)
