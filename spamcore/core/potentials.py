@@ -23,6 +23,11 @@ and F_j gets the opposite (Newton's third law pair by pair).
 
 The coefficients (a_ρ, a_∇, a_c) are a `Coefficients`; a potential label (`POTENTIALS`:
 rho, rho_grad, rho_curv, rho_grad_curv) names the terms switched on.
+
+Both passes over the pairs (the sums, then the forces) run serially below PARALLEL_PAIRS
+pairs; from there on in CHUNKS fixed chunks of the pair list, in parallel, each chunk into its
+own arrays, added in chunk order — so the result depends on the pair list only, not on the
+number of threads.
 """
 
 from dataclasses import dataclass
@@ -166,7 +171,7 @@ def _chunk_bounds(npairs):
 
 @njit(cache=True, parallel=True)
 def _chunked_pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_grad, with_curv):
-    """`_pair_sums` over CHUNKS chunks of pairs in parallel, each into its own arrays,
+    """`_add_pair_sums` over CHUNKS chunks of pairs in parallel, each into its own arrays,
     added up in chunk order (the same result for any number of threads)."""
     n = masses.size
     bounds = _chunk_bounds(ii.size)
@@ -204,6 +209,7 @@ def _chunked_pair_forces(ii, jj, masses, coeffs, drho, grad, curv, geo, force):
 
 @njit(cache=True)
 def _serial_pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_grad, with_curv):
+    """`_add_pair_sums` over every pair in one pass, from ρ_i = m_i w(0)."""
     n = masses.size
     rho = masses * kernels.derivatives(kid, 0.0, h)[0]
     grad = np.zeros((n, 2))
