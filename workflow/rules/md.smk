@@ -11,11 +11,11 @@ rule md_scene:
         "logs/md/{scene}.log",
     benchmark:
         benchmark_path("md_scene", "{scene}")
-    threads: scene_threads
     wildcard_constraints:
         scene=alternatives(STUDY.scenes),
     conda:
         "../envs/spamcore.yaml"
+    threads: scene_threads
     params:
         args=lambda w: {
             "name": w.scene,
@@ -36,7 +36,6 @@ rule md_replica:
         "logs/md/replicas/{scene}/{nx}x{ny}_seed{seed}.log",
     benchmark:
         benchmark_path("md_replica", "{scene}/{nx}x{ny}_seed{seed}")
-    threads: replica_threads
     wildcard_constraints:
         scene=alternatives(STUDY.scenes),
         nx=r"\d+",
@@ -44,6 +43,7 @@ rule md_replica:
         seed=r"\d+",
     conda:
         "../envs/spamcore.yaml"
+    threads: replica_threads
     params:
         args=lambda w: {
             "name": w.scene,
