@@ -4,6 +4,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from spamcore.report import style
+from spamcore.studies import timeline
 
 SHOWN_RULES = 11  # the slowest rules get their own colour; the rest share grey
 
@@ -21,8 +22,7 @@ def fig18_study_timeline(data):
     total wall time (horizontal bars, the slowest at the top)."""
     ds = data["study_timeline"]
     rules = ds.rule.values.astype(str)
-    totals = sorted(((r, float(ds.duration.values[rules == r].sum())) for r in set(rules)),
-                    key=lambda item: -item[1])
+    totals = [(row["rule"], row["seconds"]) for row in timeline.rule_totals(ds)]
     colours = _rule_colours(totals)
     fig, (ax, bars) = style.subplots(1, 2, 3.4, width_ratios=(2.2, 1.0))
     for start, duration, core, threads, rule in zip(ds.start.values, ds.duration.values,
