@@ -9,6 +9,7 @@ function named "module:function".
 """
 
 import ast
+import functools
 import hashlib
 import importlib
 from pathlib import Path
@@ -37,20 +38,33 @@ def _package_of(path, package_dir):
 def imported_names(path, package_dir):
     """Dotted names a file imports (every import statement, relative ones resolved): for
     `from a import b`, both `a` and `a.b` (b may be a module)."""
-    tree = ast.parse(Path(path).read_text(), filename=str(path))
     names = []
-    for node in ast.walk(tree):
-        if isinstance(node, ast.Import):
-            names += [alias.name for alias in node.names]
-        elif isinstance(node, ast.ImportFrom):
-            base = node.module or ""
-            if node.level:
-                package = _package_of(path, package_dir).split(".")
-                package = package[:len(package) - node.level + 1]
-                base = ".".join([*package, *([base] if base else [])])
-            names.append(base)
-            names += [f"{base}.{alias.name}" for alias in node.names]
+    for module, level, aliases in _import_statements(Path(path).read_text()):
+        if module is None:  # import a, b
+            names += aliases
+            continue
+        if level:
+            package = _package_of(path, package_dir).split(".")
+            module = ".".join([*package[:len(package) - level + 1], *([module] if module else [])])
+        names.append(module)
+        names += [f"{module}.{alias}" for alias in aliases]
     return names
+
+
+@functools.cache
+def _import_statements(text):
+    """(module, level, names) of each import statement of the source `text`: `import a` is
+    (None, 0, ("a",)), `from ..a import b` is ("a", 2, ("b",)), `from . import b` is
+    ("", 1, ("b",)).  Parsed once per text: the workflow asks for the same modules once per
+    rule."""
+    statements = []
+    for node in ast.walk(ast.parse(text)):
+        if isinstance(node, ast.Import):
+            statements.append((None, 0, tuple(alias.name for alias in node.names)))
+        elif isinstance(node, ast.ImportFrom):
+            names = tuple(alias.name for alias in node.names)
+            statements.append((node.module or "", node.level, names))
+    return tuple(statements)
 
 
 def _with_parents(name):

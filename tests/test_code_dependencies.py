@@ -14,7 +14,7 @@ from concurrent.futures import ThreadPoolExecutor
 import pytest
 from conftest import ROOT, TINY_CONFIG, snakemake
 
-from spamcore import config
+from spamcore import config, sources
 from spamcore.report.figures import figures
 
 pytestmark = pytest.mark.workflow
@@ -115,6 +115,17 @@ def test_every_job_depends_on_exactly_the_modules_its_script_loads(dag):
         code = {p for p in job["inputs"] if p.startswith("spamcore/")}
         assert code == job["loads"], job["outputs"]
         assert job["script"] in job["inputs"], job["outputs"]  # the script itself, relative
+
+
+def test_an_edited_module_is_parsed_again(tmp_path):
+    package = tmp_path / "spamcore"
+    package.mkdir()
+    module = package / "a.py"
+    module.write_text("import os\n")
+    assert sources.imported_names(module, package) == ["os"]
+    module.write_text("from . import b\nfrom .c import d\n")  # parses are cached by text
+    assert sources.imported_names(module, package) == [
+        "spamcore", "spamcore.b", "spamcore.c", "spamcore.c.d"]
 
 
 def _downstream(jobs, first):

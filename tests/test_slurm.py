@@ -6,12 +6,14 @@ import os
 import shutil
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 from conftest import ROOT, TINY_CONFIG, assert_same_datasets, copy_workflow, write_config
 
 pytestmark = pytest.mark.workflow
 CLUSTER = ROOT / "profiles/slurm/local_cluster.sh"
+SLURM_CONF = Path("/etc/slurm/slurm.conf")
 
 
 @pytest.fixture(scope="module")
@@ -23,6 +25,8 @@ def cluster():
     subprocess.run([CLUSTER, "start"], check=True, timeout=120)
     yield
     subprocess.run([CLUSTER, "stop"], check=False, timeout=60)
+    # a slurm.conf without its controller makes every later snakemake start wait ~9 s
+    assert not SLURM_CONF.exists()
 
 
 def test_the_tiny_study_on_slurm_equals_the_local_run(cluster, tiny_run, tmp_path):

@@ -2,11 +2,14 @@
 # A one-node SLURM cluster on localhost, for testing the SLURM profile (not for production).
 #   profiles/slurm/local_cluster.sh install   # Debian's slurm-wlm and munge (as root)
 #   profiles/slurm/local_cluster.sh start     # munged, slurmctld and slurmd; waits until idle
-#   profiles/slurm/local_cluster.sh stop
+#   profiles/slurm/local_cluster.sh stop      # stops them and removes the slurm.conf it wrote
 # No slurmdbd: the executor plugin asks squeue for job states (profiles/slurm/config.yaml),
-# and MinJobAge keeps finished jobs visible to it.
+# and MinJobAge keeps finished jobs visible to it. A slurm.conf left behind would cost every later
+# snakemake start ~9 s: the SLURM executor plugin runs `scontrol show config` when it is imported,
+# which waits for the stopped controller; without a slurm.conf it fails at once.
 set -euo pipefail
 CONF=/etc/slurm/slurm.conf
+CLUSTER=spamtest
 CPUS=$(nproc)
 MEM=$(($(awk '/MemTotal/ {print $2}' /proc/meminfo) / 1024 * 8 / 10))
 
@@ -16,10 +19,18 @@ install() {
     DEBIAN_FRONTEND=noninteractive apt-get install -y -qq slurm-wlm munge >/dev/null
 }
 
+ours() {
+    grep -qx "ClusterName=$CLUSTER" "$CONF" 2>/dev/null
+}
+
 configure() {
+    if [ -e "$CONF" ] && ! ours; then
+        echo "$CONF exists and is not this test cluster's (ClusterName=$CLUSTER): not overwriting it" >&2
+        exit 1
+    fi
     mkdir -p /etc/slurm /var/spool/slurmctld /var/spool/slurmd /var/log/slurm /run/munge
     cat >"$CONF" <<CONF
-ClusterName=spamtest
+ClusterName=$CLUSTER
 SlurmctldHost=localhost
 SlurmUser=root
 SlurmdUser=root
@@ -73,6 +84,7 @@ stop() {
     pkill -x slurmd || true
     pkill -x slurmctld || true
     pkill -x munged || true
+    if ours; then rm -f "$CONF"; fi
 }
 
 "${1:?usage: $0 install|start|stop}"
