@@ -1,5 +1,7 @@
 """Density and gradient forces: finite differences, Newton's third law, brute force."""
 
+from dataclasses import astuple
+
 import numba
 import numpy as np
 import pytest
@@ -157,3 +159,18 @@ def test_small_systems_take_the_serial_passes_bit_for_bit():
     serial_force, serial_energies = _forces(scene, (1.0, 0.5, 0.3), potentials.serial_forces)
     np.testing.assert_array_equal(force, serial_force)
     np.testing.assert_array_equal(energies, serial_energies)
+
+
+@pytest.mark.parametrize("terms", list(COEFFS))
+def test_pairs_beyond_the_range_change_nothing(terms):
+    """A list of every pair of the box (a third of them beyond h) gives the forces of the
+    list of cutoff h: the force pass sees only the pairs in range, whatever their order."""
+    start = _system("triangular", 3.0)
+    by_cutoff = {}
+    for cutoff in (3.0, 6.0):
+        ii, jj = neighbours.pair_list(start.positions, start.box, cutoff)
+        by_cutoff[cutoff] = _forces((start, ii, jj, 1.0), astuple(COEFFS[terms]),
+                                    potentials.forces)
+    (force, energies), (wide, wide_energies) = by_cutoff[3.0], by_cutoff[6.0]
+    assert np.abs(wide - force).max() <= 1e-13 * np.abs(force).max()
+    np.testing.assert_allclose(wide_energies, energies, rtol=1e-13)

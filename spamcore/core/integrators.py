@@ -71,7 +71,7 @@ def _needs_rebuild(pos, vel, ref, box, dt, skin):
 
 
 @njit(cache=True)
-def _rk4_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h, coeffs, rho0, geo, work):
+def _rk4_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h, coeffs, rho0, scratch, work):
     """One RK4 step; on entry `force` is F(q), on exit F(q_new). Returns the energies at q_new.
 
     work: scratch (5, N, 2) for q0, v0, Σ weights × v_stage, Σ weights × a_stage, v_stage.
@@ -90,7 +90,7 @@ def _rk4_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h, coeffs, r
             for d in range(2):
                 pos[k, d] = q0[k, d] + frac * dt * vs[k, d]
                 vs[k, d] = v0[k, d] + frac * dt * force[k, d] * inv_m[k, 0]
-        potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, geo)
+        potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, scratch)
         for k in range(n):
             for d in range(2):
                 dq[k, d] += weight * vs[k, d]
@@ -99,21 +99,21 @@ def _rk4_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h, coeffs, r
         for d in range(2):
             pos[k, d] = q0[k, d] + (dt / 6.0) * dq[k, d]
             vel[k, d] = v0[k, d] + (dt / 6.0) * dv[k, d]
-    return potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, geo)
+    return potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, scratch)
 
 
 @njit(cache=True)
-def _verlet_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h, coeffs, rho0, geo):
+def _verlet_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h, coeffs, rho0, scratch):
     """One velocity-Verlet step; `force` is F(q) on entry and F(q_new) on exit."""
     vel += 0.5 * dt * force * inv_m
     pos += dt * vel
-    energies = potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, geo)
+    energies = potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, scratch)
     vel += 0.5 * dt * force * inv_m
     return energies
 
 
 @njit(cache=True)
-def _rk2_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h, coeffs, rho0, geo, work):
+def _rk2_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h, coeffs, rho0, scratch, work):
     """One midpoint-RK2 step; `force` is F(q) on entry and F(q_new) on exit.
 
     work: scratch (5, N, 2); rows 0 and 1 hold q and v_½.
@@ -122,10 +122,10 @@ def _rk2_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h, coeffs, r
     q0[:] = pos
     vhalf[:] = vel + 0.5 * dt * force * inv_m
     pos += 0.5 * dt * vel
-    potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, geo)
+    potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, scratch)
     pos[:] = q0 + dt * vhalf
     vel += dt * force * inv_m
-    return potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, geo)
+    return potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, scratch)
 
 
 @njit(cache=True)
@@ -143,7 +143,7 @@ def advance(pos, vel, force, masses, box, kid, h, coeffs, rho0, integrator, dt, 
     kinetic = 0.0
     rebuilds = 0
     limit = blowup * max(abs(e_start), e_floor)
-    geo = potentials.pair_workspace(ii.size)  # scratch of potentials.forces
+    scratch = potentials.pair_workspace(ii.size)  # scratch of potentials.forces
     work = np.empty((5, pos.shape[0], 2))  # scratch of the RK4 stages
     decay = np.exp(-friction * dt)
     for step in range(nsteps):
@@ -151,16 +151,16 @@ def advance(pos, vel, force, masses, box, kid, h, coeffs, rho0, integrator, dt, 
             ii, jj = pair_list(pos, box, h + skin)
             ref[:] = pos
             rebuilds += 1
-            geo = potentials.pair_workspace(ii.size)
+            scratch = potentials.pair_workspace(ii.size)
         if integrator == RK4:
             energies = _rk4_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h,
-                                 coeffs, rho0, geo, work)
+                                 coeffs, rho0, scratch, work)
         elif integrator == RK2:
             energies = _rk2_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h,
-                                 coeffs, rho0, geo, work)
+                                 coeffs, rho0, scratch, work)
         else:
             energies = _verlet_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h,
-                                    coeffs, rho0, geo)
+                                    coeffs, rho0, scratch)
         if friction > 0.0:
             vel *= decay
         kinetic = 0.5 * np.sum(masses * (vel[:, 0] ** 2 + vel[:, 1] ** 2))

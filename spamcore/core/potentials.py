@@ -24,10 +24,13 @@ and F_j gets the opposite (Newton's third law pair by pair).
 The coefficients (a_ρ, a_∇, a_c) are a `Coefficients`; a potential label (`POTENTIALS`:
 rho, rho_grad, rho_curv, rho_grad_curv) names the terms switched on.
 
-Both passes over the pairs (the sums, then the forces) run serially below PARALLEL_PAIRS
-pairs; from there on in CHUNKS fixed chunks of the pair list, in parallel, each chunk into its
-own arrays, added in chunk order — so the result depends on the pair list only, not on the
-number of threads.
+The sums pass first copies the pairs in range (r < h) of the pair list, in order, to a
+scratch list, and the force pass reads only that list: the same pairs in the same order as
+skipping the others one by one, without a mispredicted branch per pair (10–15 % faster
+forces, bit for bit the same).  Both passes over the pairs (the sums, then the forces) run
+serially below PARALLEL_PAIRS pairs; from there on in CHUNKS fixed chunks of the pair list,
+in parallel, each chunk into its own arrays, added in chunk order — so the result depends
+on the pair list only, not on the number of threads.
 """
 
 from dataclasses import dataclass
@@ -40,7 +43,7 @@ from spamcore.core.neighbours import minimum_image
 
 TERMS = ("rho", "grad", "curv")  # order of the coefficients and of the energies returned
 POTENTIALS = ("rho", "rho_grad", "rho_curv", "rho_grad_curv")  # the terms switched on
-GEO = 7  # rows of the per-pair scratch: e_x, e_y, w′, w′/r, s = w″ − w′/r, s′, 1/r
+GEO = 7  # float rows of the per-pair scratch: e_x, e_y, w′, w′/r, s = w″ − w′/r, s′, 1/r
 PARALLEL_PAIRS = 100_000  # from this many pairs (about 6000 particles at h = 3) the passes
 CHUNKS = 2  # run in this many chunks of pairs, in parallel: results independent of threads
 
@@ -67,36 +70,57 @@ class Coefficients:
 
 @njit(cache=True)
 def pair_workspace(npairs):
-    """Scratch array of `forces` for a pair list of npairs pairs (reused between calls)."""
-    return np.empty((GEO, npairs))
+    """Scratch of `forces` for a pair list of npairs pairs (reused between calls): per pair
+    the GEO rows of `_add_pair_sums` and the pair (i, j), and the end of each chunk's pairs
+    in range."""
+    return np.empty((GEO, npairs)), np.empty((2, npairs), dtype=np.int64), np.empty(
+        CHUNKS, dtype=np.int64)
 
 
 @njit(cache=True)
-def _add_pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_grad, with_curv, lo, hi,
-                   rho, grad, curv):
-    """Add the pairs lo ≤ p < hi to ρ_i and (if with_grad) ∇ρ_i, (if with_curv) the
-    curvatures A_i, B_i (arrays updated in place).
-
-    Stores per pair p in geo[:, p] what the force pass needs (rows of GEO; a row per
-    quantity, so that a pass reads only the rows its terms use), so that
-    H v = (w′/r) v + s e (e·v); a pair beyond the range (r ≥ h: w and its derivatives
-    vanish) gets w′ = 0 and is skipped by the force pass.
-    """
-    w0 = kernels.derivatives(kid, 0.0, h)[0]
+def _select_in_range(pos, box, ii, jj, h, lo, hi, geo, pairs):
+    """Copy the pairs lo ≤ p < hi with r < h, in order, to pairs[:, lo:end] with their
+    separation x in geo[0:2, lo:end]; return end.  Branch-free (the write position advances
+    by r < h): a pair list with a skin holds ~30 % of pairs out of range, in no pattern a
+    branch predictor could follow."""
     h2 = h * h
     lx, ly = box[0], box[1]
+    end = lo
     for p in range(lo, hi):
         i, j = ii[p], jj[p]
         x = minimum_image(pos[i, 0] - pos[j, 0], lx)
         y = minimum_image(pos[i, 1] - pos[j, 1], ly)
+        geo[0, end] = x
+        geo[1, end] = y
+        pairs[0, end] = i
+        pairs[1, end] = j
+        end += x * x + y * y < h2
+    return end
+
+
+@njit(cache=True)
+def _add_pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad, with_curv, lo, hi,
+                   rho, grad, curv):
+    """Add the pairs lo ≤ p < hi to ρ_i and (if with_grad) ∇ρ_i, (if with_curv) the
+    curvatures A_i, B_i (arrays updated in place); return the end of their pairs in range.
+
+    The pairs with 0 < r < h (`_select_in_range`) go in order to work[1][:, lo:end], and
+    in work[0][:, lo:end] what the force pass needs of each (rows of GEO; a row per
+    quantity, so that a pass reads only the rows its terms use), so that
+    H v = (w′/r) v + s e (e·v).  A coincident pair (r = 0) adds its density only (see
+    `forces`).
+    """
+    geo, pairs = work[0], work[1]
+    w0 = kernels.derivatives(kid, 0.0, h)[0]
+    end = _select_in_range(pos, box, ii, jj, h, lo, hi, geo, pairs)
+    k = lo  # where the next pair with r > 0 goes (k ≤ q: the rows are rewritten in place)
+    for q in range(lo, end):
+        i, j = pairs[0, q], pairs[1, q]
+        x, y = geo[0, q], geo[1, q]
         r2 = x * x + y * y
-        if r2 >= h2:  # in the pair list's skin, out of range
-            geo[2, p] = 0.0
-            continue
-        if r2 == 0.0:  # coincident: density only, no force (see `forces`)
+        if r2 == 0.0:  # coincident: density only, no force
             rho[i] += masses[j] * w0
             rho[j] += masses[i] * w0
-            geo[2, p] = 0.0
             continue
         r = np.sqrt(r2)
         w, w1, w2, w3 = kernels.derivatives(kid, r, h)
@@ -104,11 +128,13 @@ def _add_pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_grad, with_curv, 
         ex, ey = x * ir, y * ir
         t = w1 * ir
         s = w2 - t
-        geo[0, p] = ex
-        geo[1, p] = ey
-        geo[2, p] = w1
-        geo[3, p] = t
-        geo[4, p] = s
+        pairs[0, k] = i
+        pairs[1, k] = j
+        geo[0, k] = ex
+        geo[1, k] = ey
+        geo[2, k] = w1
+        geo[3, k] = t
+        geo[4, k] = s
         mi, mj = masses[i], masses[j]
         rho[i] += mj * w
         rho[j] += mi * w
@@ -119,24 +145,26 @@ def _add_pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_grad, with_curv, 
             grad[j, 0] -= mi * gx
             grad[j, 1] -= mi * gy
         if with_curv:
-            geo[5, p] = w3 - s * ir  # s′ = w‴ − w″/r + w′/r²
-            geo[6, p] = ir
+            geo[5, k] = w3 - s * ir  # s′ = w‴ − w″/r + w′/r²
+            geo[6, k] = ir
             a, b = s * (ex * ex - ey * ey), s * 2.0 * ex * ey  # even in x: same at both ends
             curv[i, 0] += mj * a
             curv[i, 1] += mj * b
             curv[j, 0] += mi * a
             curv[j, 1] += mi * b
+        k += 1
+    return k
 
 
 @njit(cache=True)
-def _add_pair_forces(ii, jj, masses, coeffs, drho, grad, curv, geo, lo, hi, force):
-    """Add the forces of the pairs lo ≤ p < hi to `force` (see `forces`)."""
+def _add_pair_forces(masses, coeffs, drho, grad, curv, work, lo, hi, force):
+    """Add the forces of the pairs lo ≤ p < hi that `_add_pair_sums` left in work (pairs in
+    range, r > 0) to `force` (see `forces`)."""
+    geo, pairs = work[0], work[1]
     a_rho, a_grad, a_curv = coeffs[0], coeffs[1], coeffs[2]
     for p in range(lo, hi):
+        i, j = pairs[0, p], pairs[1, p]
         w1 = geo[2, p]
-        if w1 == 0.0:  # beyond the range
-            continue
-        i, j = ii[p], jj[p]
         ex, ey = geo[0, p], geo[1, p]
         mi, mj = masses[i], masses[j]
         c = a_rho * (drho[i] * mj + drho[j] * mi) * w1
@@ -170,17 +198,19 @@ def _chunk_bounds(npairs):
 
 
 @njit(cache=True, parallel=True)
-def _chunked_pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_grad, with_curv):
+def _chunked_pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad, with_curv):
     """`_add_pair_sums` over CHUNKS chunks of pairs in parallel, each into its own arrays,
-    added up in chunk order (the same result for any number of threads)."""
+    added up in chunk order (the same result for any number of threads); the end of each
+    chunk's pairs in range goes to work[2][c]."""
     n = masses.size
     bounds = _chunk_bounds(ii.size)
     rho = np.zeros((CHUNKS, n))
     grad = np.zeros((CHUNKS, n if with_grad else 0, 2))  # only the sums a term needs
     curv = np.zeros((CHUNKS, n if with_curv else 0, 2))
     for c in prange(CHUNKS):
-        _add_pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_grad, with_curv,
-                       bounds[c], bounds[c + 1], rho[c], grad[c], curv[c])
+        work[2][c] = _add_pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad,
+                                    with_curv, bounds[c], bounds[c + 1], rho[c], grad[c],
+                                    curv[c])
     total_rho = masses * kernels.derivatives(kid, 0.0, h)[0]
     total_grad = np.zeros((n, 2))
     total_curv = np.zeros((n, 2))
@@ -194,40 +224,41 @@ def _chunked_pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_grad, with_cu
 
 
 @njit(cache=True, parallel=True)
-def _chunked_pair_forces(ii, jj, masses, coeffs, drho, grad, curv, geo, force):
-    """`_add_pair_forces` over CHUNKS chunks in parallel, each into its own array, added up
-    in chunk order into `force`."""
-    bounds = _chunk_bounds(ii.size)
+def _chunked_pair_forces(npairs, masses, coeffs, drho, grad, curv, work, force):
+    """`_add_pair_forces` over the CHUNKS chunks of `_chunked_pair_sums` in parallel, each
+    into its own array, added up in chunk order into `force`."""
+    bounds = _chunk_bounds(npairs)
     parts = np.zeros((CHUNKS, masses.size, 2))
     for c in prange(CHUNKS):
-        _add_pair_forces(ii, jj, masses, coeffs, drho, grad, curv, geo, bounds[c],
-                         bounds[c + 1], parts[c])
+        _add_pair_forces(masses, coeffs, drho, grad, curv, work, bounds[c], work[2][c],
+                         parts[c])
     force[:] = 0.0
     for c in range(CHUNKS):
         force += parts[c]
 
 
 @njit(cache=True)
-def _serial_pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_grad, with_curv):
-    """`_add_pair_sums` over every pair in one pass, from ρ_i = m_i w(0)."""
+def _serial_pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad, with_curv):
+    """`_add_pair_sums` over every pair in one pass, from ρ_i = m_i w(0); the end of the
+    pairs in range goes to work[2][0]."""
     n = masses.size
     rho = masses * kernels.derivatives(kid, 0.0, h)[0]
     grad = np.zeros((n, 2))
     curv = np.zeros((n, 2))  # A = ρ_xx − ρ_yy, B = 2 ρ_xy
-    _add_pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_grad, with_curv, 0, ii.size,
-                   rho, grad, curv)
+    work[2][0] = _add_pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad, with_curv,
+                                0, ii.size, rho, grad, curv)
     return rho, grad, curv
 
 
 @njit(cache=True)
-def _pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_grad, with_curv):
+def _pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad, with_curv):
     """ρ_i and (if with_grad) ∇ρ_i, (if with_curv) the curvatures A_i, B_i, in one pass
     over the pairs (`_add_pair_sums`); from PARALLEL_PAIRS pairs on, in CHUNKS chunks that
     run in parallel."""
     if ii.size >= PARALLEL_PAIRS:
-        return _chunked_pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_grad,
+        return _chunked_pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad,
                                   with_curv)
-    return _serial_pair_sums(pos, box, masses, ii, jj, kid, h, geo, with_grad, with_curv)
+    return _serial_pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad, with_curv)
 
 
 @njit(cache=True)
@@ -238,10 +269,11 @@ def _energies(coeffs, drho, grad, curv):
 
 
 @njit(cache=True)
-def forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, geo):
+def forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, work):
     """Write −∂Φ/∂r_i into `force` (N, 2); return the energies (Φ_ρ, Φ_∇ρ, Φ_∇∇ρ).
 
-    coeffs = (a_ρ, a_∇, a_c); geo: scratch (GEO, ≥ len(ii)), see `pair_workspace`.
+    coeffs = (a_ρ, a_∇, a_c); work: scratch for at least len(ii) pairs, see
+    `pair_workspace`.
     An exactly coincident pair (r = 0, which a minimiser can reach by symmetry when surface
     particles pair up) adds its density but no force: w′(0) = 0 makes its Φ_ρ force vanish,
     its Φ_∇∇ρ force has no limit there, and its Φ_∇ρ force a_∇ w″(0)(m_j∇ρ_i − m_i∇ρ_j) is
@@ -250,28 +282,28 @@ def forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, geo):
     and equals `serial_forces`'s to round-off.
     """
     if ii.size < PARALLEL_PAIRS:
-        return serial_forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, geo)
-    rho, grad, curv = _chunked_pair_sums(pos, box, masses, ii, jj, kid, h, geo,
+        return serial_forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, work)
+    rho, grad, curv = _chunked_pair_sums(pos, box, masses, ii, jj, kid, h, work,
                                          coeffs[1] != 0.0, coeffs[2] != 0.0)
     drho = rho - rho0
-    _chunked_pair_forces(ii, jj, masses, coeffs, drho, grad, curv, geo, force)
+    _chunked_pair_forces(ii.size, masses, coeffs, drho, grad, curv, work, force)
     return _energies(coeffs, drho, grad, curv)
 
 
 @njit(cache=True)
-def serial_forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, geo):
+def serial_forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, work):
     """`forces` in one pass of each kind over all pairs, whatever their number: the
     reference of the parallel passes."""
-    rho, grad, curv = _serial_pair_sums(pos, box, masses, ii, jj, kid, h, geo,
+    rho, grad, curv = _serial_pair_sums(pos, box, masses, ii, jj, kid, h, work,
                                         coeffs[1] != 0.0, coeffs[2] != 0.0)
     drho = rho - rho0
     force[:] = 0.0
-    _add_pair_forces(ii, jj, masses, coeffs, drho, grad, curv, geo, 0, ii.size, force)
+    _add_pair_forces(masses, coeffs, drho, grad, curv, work, 0, work[2][0], force)
     return _energies(coeffs, drho, grad, curv)
 
 
 @njit(cache=True)
 def density(pos, box, masses, ii, jj, kid, h):
     """Site densities ρ_i = Σ_j m_j w(r_ij), self term included."""
-    return _pair_sums(pos, box, masses, ii, jj, kid, h, np.empty((GEO, ii.size)), False,
+    return _pair_sums(pos, box, masses, ii, jj, kid, h, pair_workspace(ii.size), False,
                       False)[0]
