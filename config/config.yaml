@@ -191,7 +191,7 @@ free_surfaces:
     a_grad: [0.0, 0.1, 0.3, 1.0, 3.0]
     thickness: 3.0        # slab thickness >= 3h; gamma is also found for a slab twice as thick
     ftol: 1.0e-7          # relaxation stops when the largest force component is below this
-                          # (it reaches 1e-10; from 1e-7 to 1e-8, gamma moves by ~1e-11)
+                          # (float64 energies of order 1 stall L-BFGS near 3e-8)
     starts: 3             # relaxed also from 3 randomly displaced copies; gamma is the lowest
     displacement_rms: 0.05
   drops:

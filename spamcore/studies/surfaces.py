@@ -3,10 +3,9 @@
 The slab fills `cells` of a lattice and a periodic box taller than the slab by `gap`
 (gap ≥ h, so no particle sees the periodic image of the other surface).  Its target
 density ρ0 is the bulk site density of the perfect lattice, so the bulk is stress-free and
-only the surface rows cost energy.  Relaxation: L-BFGS on the analytic energy and forces
-(`spamcore.core.relaxation`, in numba, with the same cell list and kernels as the MD),
-stopped when the largest force component falls below `ftol`.  The surface energy per unit
-length of one surface is
+only the surface rows cost energy.  Relaxation: scipy's L-BFGS on the analytic energy and
+forces (the same cell list and numba kernels as the MD), stopped when the largest force
+component falls below `ftol`.  The surface energy per unit length of one surface is
 
     γ = (E_slab − N e_bulk) / (2 L_x),   e_bulk = energy per particle of the periodic lattice.
 
@@ -20,17 +19,16 @@ pressure inside, from the bulk equation of state, is Δp = γ/R.
 
 import numpy as np
 import xarray as xr
+from scipy.optimize import minimize
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import ConvexHull
 
 from spamcore import io
-from spamcore.core import dynamics, kernels, lattices, neighbours, relaxation, system
+from spamcore.core import dynamics, lattices, neighbours, system
 from spamcore.core.potentials import Coefficients
 from spamcore.theory import lattice_sums
 
-MEMORY = 30  # L-BFGS pairs (s, y) kept
-SKIN = 0.3  # pair-list skin of the relaxations, as the MD scenes'
 A_GRAD = ("coefficient a_grad of the gradient potential", "1")
 SURFACE_ATTRIBUTES = {
     "surface_energy": ("surface energy per unit length gamma of the relaxed slab", "m2 l-5"),
@@ -84,16 +82,19 @@ def energy_per_particle(lattice, potential, mass=1.0):
 
 
 def relax(positions, box, masses, potential, ftol=1e-9, max_iterations=20000):
-    """(relaxed positions, energy, largest force component) by L-BFGS on Φ and −F
-    (`relaxation.minimise`, memory MEMORY, pair list skin SKIN)."""
-    pos = np.ascontiguousarray(positions, dtype=np.float64)
-    box = np.asarray(box, dtype=np.float64)
-    neighbours.check_box(box, potential.h)
-    x = relaxation.minimise(pos, box, np.asarray(masses, dtype=np.float64),
-                            kernels.kernel(potential.kernel).id, float(potential.h),
-                            potential.coefficients.array(), float(potential.rho0), ftol,
-                            max_iterations, MEMORY, SKIN)[0]
-    energies, force = potential.energy_and_forces(x, box, masses)  # on a fresh pair list
+    """(relaxed positions, energy, largest force component) by L-BFGS on Φ and −F."""
+    shape = positions.shape
+
+    def fun(x):
+        energies, force = potential.energy_and_forces(x.reshape(shape), box, masses)
+        return sum(energies.values()), -force.ravel()
+
+    result = minimize(fun, positions.ravel(), jac=True, method="L-BFGS-B",
+                      options={"maxiter": max_iterations, "gtol": ftol, "ftol": 0.0,
+                               "maxcor": 30})
+    x = result.x.reshape(shape)
+    # evaluated afresh: after a failed line search result.fun may belong to the rejected trial
+    energies, force = potential.energy_and_forces(x, box, masses)
     return x, sum(energies.values()), float(np.abs(force).max())
 
 
