@@ -11,7 +11,7 @@ from spamcore import config
 from spamcore.claims import conservation as conservation_claims
 from spamcore.claims import stability_map as map_claims
 from spamcore.core.potentials import Coefficients
-from spamcore.studies import conservation, stability
+from spamcore.studies import conservation, scenes, stability
 
 
 def test_ld_verdict():
@@ -103,7 +103,8 @@ def test_theory_map_verdicts():
 def _point(smap, lat, pot, cell, melted):
     scenes = stability.md_scenes(smap, stability.MapPoint(lat, pot, 0.0, cell))
     ds = xr.Dataset({"melting_time": ("seed", [10.0 if melted else np.nan] * 2),
-                     "max_energy_error": ("seed", [1e-6, 1e-6])}, coords={"seed": [1, 2]})
+                     "max_energy_error": ("seed", [1e-6, 1e-6]),
+                     "ran": ("seed", [True, True])}, coords={"seed": [1, 2]})
     ds.attrs.update(stability.run_attributes(scenes), lattice=lat, potential=pot, a_curv=0.0,
                     cell_label=cell, duration=10.0,
                     md_verdict=stability.UNSTABLE if melted else stability.STABLE)
@@ -147,13 +148,42 @@ def test_energy_jumps_are_found_at_pair_crossings():
 
 
 def test_md_point_records_a_blow_up_instead_of_raising():
+    """The first seed blows up: no verdict on the point, so the second is not run."""
     point = stability.MapPoint("hexagonal", "rho_grad", 0.0, "few_k")
     blowing = [typed_scene(kernel="smooth", coefficients={"rho": 1.0, "grad": 1.0},
                            integrator="verlet", dt=20.0, steps=200, seed=k) for k in (1, 2)]
     ds = stability.md_point(point, blowing, 1.0)
-    assert (ds.blow_up_step > 0).all() and (ds.blow_up_step <= 200).all()
-    assert np.isinf(ds.max_energy_error).all()
+    assert 0 < int(ds.blow_up_step[0]) <= 200 and np.isinf(ds.max_energy_error[0])
+    assert list(ds.ran.values) == [True, False] and np.isnan(ds.max_energy_error[1])
     assert ds.attrs["md_verdict"] == stability.NO_VERDICT
     assert ds.attrs["kernel"] == "smooth" and list(ds.attrs["seeds"]) == [1, 2]
     fine = stability.md_point(point, [blowing[0].with_(dt=0.05)], 1.0)
     assert int(fine.blow_up_step[0]) == 0
+
+
+def _curvature_point(dt, seeds=(1, 2, 3)):
+    """The honeycomb with a_c = 10 at h = 3 (smooth function): the stability map's MD at
+    dt = 0.05 loses energy beyond NO_VERDICT_ENERGY_ERROR within t ≈ 10, not at dt = 0.0125."""
+    point = stability.MapPoint("hexagonal", "rho_grad_curv", 10.0, "few_k")
+    runs = [typed_scene(kernel="smooth", coefficients={"rho": 1.0, "grad": 1.0, "curv": 10.0},
+                        dt=dt, steps=int(round(100.0 / dt)), stride=int(round(5.0 / dt)),
+                        seed=k) for k in seeds]
+    return stability.md_point(point, runs, 1.0), runs
+
+
+def test_a_run_stops_once_its_energy_error_decides_no_verdict():
+    ds, runs = _curvature_point(0.05)
+    assert ds.attrs["md_verdict"] == stability.NO_VERDICT
+    assert list(ds.ran.values) == [True, False, False]  # the first seed decided the point
+    # it stopped at the first frame past the limit, not at the end of the run
+    full = scenes.run("full", runs[0], [1.0])
+    error = np.abs(full.energy_error.values)
+    first = int(np.argmax(error > stability.NO_VERDICT_ENERGY_ERROR))
+    assert 0 < first < error.size - 1
+    assert float(ds.max_energy_error[0]) == pytest.approx(float(error[: first + 1].max()))
+
+
+def test_runs_that_keep_their_energy_all_run_to_the_end():
+    ds, _ = _curvature_point(0.0125, seeds=(1, 2))
+    assert ds.ran.values.all() and (ds.max_energy_error < stability.NO_VERDICT_ENERGY_ERROR).all()
+    assert ds.attrs["md_verdict"] != stability.NO_VERDICT

@@ -43,10 +43,12 @@ LOG_SECONDS = 30.0  # a progress line at least this often, whatever the fraction
 class MeltingMonitor:
     """Progress callback: logs every tenth of the run and at least every LOG_SECONDS (so a
     long run's first line comes within the first minute), and optionally stops once
-    δb ≥ stop_threshold × b."""
+    δb ≥ stop_threshold × b, or once |E − E0|/|E0| > stop_energy_error at a frame."""
 
-    def __init__(self, scene, start, stop_threshold=None, log=None, every=0.1):
+    def __init__(self, scene, start, stop_threshold=None, log=None, every=0.1,
+                 stop_energy_error=None):
         self.scene, self.start, self.log = scene, start, log
+        self.stop_energy_error = stop_energy_error
         self.bonds = analysis.bonds(scene.lattice, start.lattice_sites, start.box)
         self.b = lattices.lattice(scene.lattice).nearest_neighbour_distance
         self.stop_threshold = stop_threshold
@@ -60,6 +62,10 @@ class MeltingMonitor:
             self.next_log = (done // self.every + 1) * self.every
             self.logged = now
             self.log(done, frames)
+        if self.stop_energy_error is not None:
+            energies = [frames[k][3] + sum(frames[k][4]) for k in (0, -1)]
+            if abs(analysis.energy_error(energies)[-1]) > self.stop_energy_error:
+                return True
         if self.stop_threshold is None:
             return False
         db = analysis.rms_bond_change(frames[-1][1], self.start.lattice_sites, self.start.box,
@@ -67,15 +73,18 @@ class MeltingMonitor:
         return bool(db >= self.stop_threshold * self.b)
 
 
-def run(name, scene, thresholds, *, stop_threshold=None, keep_positions=True, log=None):
+def run(name, scene, thresholds, *, stop_threshold=None, keep_positions=True, log=None,
+        stop_energy_error=None):
     """Run a scene; Dataset of its frames, diagnostics and melting times (see VARIABLES).
 
     thresholds: δb/b values at which melting times are reported; stop_threshold: stop the
-    run once δb reaches it (replica runs that only need the melting time).
-    log(steps_done, frames) is called every 10 % of the run.
+    run once δb reaches it (replica runs that only need the melting time);
+    stop_energy_error: stop it once the energy error at a frame exceeds this (a run that
+    can then give no verdict).  log(steps_done, frames) is called every 10 % of the run.
     """
     start, potential = build(scene)
-    monitor = MeltingMonitor(scene, start, stop_threshold, log)
+    monitor = MeltingMonitor(scene, start, stop_threshold, log,
+                             stop_energy_error=stop_energy_error)
     traj = dynamics.simulate(start, potential, scene.integrator, scene.dt, scene.steps,
                              scene.stride, skin=scene.skin, progress=monitor)
     return dataset(name, scene, (start, potential, traj), thresholds, keep_positions)

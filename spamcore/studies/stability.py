@@ -150,8 +150,9 @@ def _describe(ds):
         "potential": ("potential terms switched on", ""),
         "a_curv": ("curvature coefficient a_c", "1"),
         "md_verdict": ("MD verdict: " + verdict_legend(), "1"),
-        "melted_fraction": ("fraction of MD seeds that melted within the run", "1"),
-        "max_energy_error": ("largest |E - E0|/|E0| of the MD seeds", "1"),
+        "melted_fraction": ("fraction of the MD seeds run that melted within the run", "1"),
+        "max_energy_error": ("largest |E - E0|/|E0| of the MD seeds (each up to its stop)",
+                             "1"),
     }
     io.describe(ds, {name: attrs[name] for name in ds.data_vars})
     if "h" in ds.coords:
@@ -189,9 +190,11 @@ def run_attributes(scenes):
 
 
 def md_point(point, scenes, threshold, *, log=None, progress=None):
-    """Dataset over seed: melting_time, max_energy_error and blow_up_step of the MD runs of a
-    map point (`scenes`: one per seed, see `md_scenes`; each run stops once melted), with
-    md_verdict and the runs' parameters.  A run that blows up is recorded (its step, an
+    """Dataset over seed: melting_time, max_energy_error, blow_up_step and ran of the MD runs
+    of a map point (`scenes`: one per seed, see `md_scenes`), with md_verdict and the runs'
+    parameters.  Each run stops once its verdict is decided: melted, or an energy error above
+    NO_VERDICT_ENERGY_ERROR — which decides the point's verdict (no verdict), so the seeds
+    after it are not run (ran False, NaN).  A run that blows up is recorded (its step, an
     infinite energy error: an unstable integration, no verdict on the lattice), not raised.
     progress(seed, scene), if given, makes the `log` callback of each run."""
     times, errors, blew_up = [], [], []
@@ -199,7 +202,8 @@ def md_point(point, scenes, threshold, *, log=None, progress=None):
         try:
             ds = run(f"map_{point.lattice}_{point.potential}", scene, [threshold],
                      stop_threshold=threshold, keep_positions=False,
-                     log=None if progress is None else progress(scene.seed, scene))
+                     log=None if progress is None else progress(scene.seed, scene),
+                     stop_energy_error=NO_VERDICT_ENERGY_ERROR)
             times.append(float(ds.melting_time[0]))
             errors.append(float(np.abs(ds.energy_error).max()))
             blew_up.append(0)
@@ -209,15 +213,22 @@ def md_point(point, scenes, threshold, *, log=None, progress=None):
             blew_up.append(int(err.step))
         if log is not None:
             log(scene.seed, times[-1], errors[-1], blew_up[-1])
+        if errors[-1] > NO_VERDICT_ENERGY_ERROR:
+            break
+    ran = len(times)
+    skipped = len(scenes) - ran
     duration = scenes[0].duration
-    out = xr.Dataset({"melting_time": ("seed", times), "max_energy_error": ("seed", errors),
-                      "blow_up_step": ("seed", blew_up)},
+    out = xr.Dataset({"melting_time": ("seed", times + [np.nan] * skipped),
+                      "max_energy_error": ("seed", errors + [np.nan] * skipped),
+                      "blow_up_step": ("seed", blew_up + [0] * skipped),
+                      "ran": ("seed", [True] * ran + [False] * skipped)},
                      coords={"seed": [s.seed for s in scenes]})
     io.describe(out, {
         "blow_up_step": ("step at which the run blew up (0: it did not)", "1"),
         "melting_time": ("first time rms_bond_change >= threshold b (NaN: never within the "
                          "run)", "t"),
-        "max_energy_error": ("largest |E - E0|/|E0| of the run", "1"),
+        "max_energy_error": ("largest |E - E0|/|E0| of the run (up to its stop)", "1"),
+        "ran": ("whether the seed was run (not: an earlier seed decided no verdict)", "1"),
     })
     out.attrs.update(run_attributes(scenes), lattice=point.lattice, potential=point.potential,
                      a_curv=float(point.a_curv), cell_label=point.cell,
@@ -244,9 +255,9 @@ def combine(theory, md_points):
         b = combos.index(combination_label(ds.attrs["potential"], ds.attrs["a_curv"]))
         c = list(theory.cell.values).index(ds.attrs["cell_label"])
         verdict[a, b, c] = ds.attrs["md_verdict"]
-        t = ds.melting_time.values
+        t = ds.melting_time.values[ds.ran.values]
         melted[a, b, c] = np.mean(np.isfinite(t) & (t <= ds.attrs["duration"]))
-        energy[a, b, c] = float(ds.max_energy_error.max())
+        energy[a, b, c] = float(ds.max_energy_error.max())  # NaN of seeds not run skipped
     out = theory.copy()
     dims = ("lattice", "combination", "cell")
     out["md_verdict"] = (dims, verdict)
