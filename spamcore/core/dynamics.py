@@ -182,16 +182,21 @@ def whole_steps(duration, dt, name="duration"):
     return n
 
 
+def frame_energy_error(frames):
+    """(E − E0)/|E0| of the last of `simulate`'s progress frames against the first (t = 0)."""
+    energies = [frames[k][3] + sum(frames[k][4]) for k in (0, -1)]
+    return analysis.energy_error(energies)[-1]
+
+
 def progress_log(logger, name, steps, dt, label="energy error"):
     """A progress callback (steps_done, frames) of `simulate` that logs the steps done,
     the simulated time, (E − E0)/|E0| (as `label`) and an ETA."""
     start = time.perf_counter()
 
     def log(done, frames):
-        energies = [frames[k][3] + sum(frames[k][4]) for k in (0, -1)]  # frame 0: t = 0
         eta = (time.perf_counter() - start) * (steps - done) / done
         logger.info("%s: %d/%d steps (%.0f%%), t = %.6g, %s %.3e, ETA %.0f s", name, done,
-                    steps, 100 * done / steps, done * dt, label,
-                    analysis.energy_error(energies)[-1], eta)
+                    steps, 100 * done / steps, done * dt, label, frame_energy_error(frames),
+                    eta)
 
     return log

@@ -62,10 +62,9 @@ class MeltingMonitor:
             self.next_log = (done // self.every + 1) * self.every
             self.logged = now
             self.log(done, frames)
-        if self.stop_energy_error is not None:
-            energies = [frames[k][3] + sum(frames[k][4]) for k in (0, -1)]
-            if abs(analysis.energy_error(energies)[-1]) > self.stop_energy_error:
-                return True
+        if (self.stop_energy_error is not None
+                and abs(dynamics.frame_energy_error(frames)) > self.stop_energy_error):
+            return True
         if self.stop_threshold is None:
             return False
         db = analysis.rms_bond_change(frames[-1][1], self.start.lattice_sites, self.start.box,
