@@ -71,23 +71,34 @@ class Coefficients:
 @njit(cache=True)
 def pair_workspace(npairs):
     """Scratch of `forces` for a pair list of npairs pairs (reused between calls): per pair
-    the GEO rows of `_add_pair_sums` and the pair (i, j), and the end of each chunk's pairs
-    in range."""
-    return np.empty((GEO, npairs)), np.empty((2, npairs), dtype=np.int64), np.empty(
+    the GEO floats of `_add_pair_sums` and the pair (i, j), flat (see `_chunk_scratch`), and
+    the end of each chunk's pairs in range.  The pair indices are unsigned 32-bit: indexing
+    with them needs no test for negative indices, and they take half the bytes (together
+    10–15 % faster forces)."""
+    return np.empty(GEO * npairs), np.empty(2 * npairs, dtype=np.uint32), np.empty(
         CHUNKS, dtype=np.int64)
 
 
 @njit(cache=True)
-def _select_in_range(pos, box, ii, jj, h, lo, hi, geo, pairs):
-    """Copy the pairs lo ≤ p < hi with r < h, in order, to pairs[:, lo:end] with their
-    separation x in geo[0:2, lo:end]; return end.  Branch-free (the write position advances
+def _chunk_scratch(work, lo, hi):
+    """The scratch of the pairs lo ≤ p < hi: (GEO, hi − lo) and (2, hi − lo) C-contiguous
+    blocks of their own, indexed from 0.  (Loops that index one shared array from a start
+    lo unknown to the compiler ran 25 % slower: it must allow for negative indices.)"""
+    n = hi - lo
+    return work[0][GEO * lo:GEO * hi].reshape((GEO, n)), work[1][2 * lo:2 * hi].reshape((2, n))
+
+
+@njit(cache=True)
+def _select_in_range(pos, box, ii, jj, h, geo, pairs):
+    """Copy the pairs of (ii, jj) with r < h, in order, to pairs[:, :end] with their
+    separation x in geo[0:2, :end]; return end.  Branch-free (the write position advances
     by r < h): a pair list with a skin holds ~30 % of pairs out of range, in no pattern a
     branch predictor could follow."""
     h2 = h * h
     lx, ly = box[0], box[1]
-    end = lo
-    for p in range(lo, hi):
-        i, j = ii[p], jj[p]
+    end = 0
+    for p in range(ii.size):
+        i, j = np.uint32(ii[p]), np.uint32(jj[p])  # unsigned (see `pair_workspace`)
         x = minimum_image(pos[i, 0] - pos[j, 0], lx)
         y = minimum_image(pos[i, 1] - pos[j, 1], ly)
         geo[0, end] = x
@@ -99,22 +110,21 @@ def _select_in_range(pos, box, ii, jj, h, lo, hi, geo, pairs):
 
 
 @njit(cache=True)
-def _add_pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad, with_curv, lo, hi,
+def _add_pair_sums(pos, box, masses, ii, jj, kid, h, geo, pairs, with_grad, with_curv,
                    rho, grad, curv):
-    """Add the pairs lo ≤ p < hi to ρ_i and (if with_grad) ∇ρ_i, (if with_curv) the
-    curvatures A_i, B_i (arrays updated in place); return the end of their pairs in range.
+    """Add the pairs (ii, jj) to ρ_i and (if with_grad) ∇ρ_i, (if with_curv) the
+    curvatures A_i, B_i (arrays updated in place); return the number of their pairs in
+    range with r > 0.
 
-    The pairs with 0 < r < h (`_select_in_range`) go in order to work[1][:, lo:end], and
-    in work[0][:, lo:end] what the force pass needs of each (rows of GEO; a row per
-    quantity, so that a pass reads only the rows its terms use), so that
-    H v = (w′/r) v + s e (e·v).  A coincident pair (r = 0) adds its density only (see
-    `forces`).
+    Those pairs (`_select_in_range`) go in order to pairs[:, :end], and to geo[:, :end]
+    what the force pass needs of each (rows of GEO; a row per quantity, so that a pass
+    reads only the rows its terms use), so that H v = (w′/r) v + s e (e·v).  A coincident
+    pair (r = 0) adds its density only (see `forces`).
     """
-    geo, pairs = work[0], work[1]
     w0 = kernels.derivatives(kid, 0.0, h)[0]
-    end = _select_in_range(pos, box, ii, jj, h, lo, hi, geo, pairs)
-    k = lo  # where the next pair with r > 0 goes (k ≤ q: the rows are rewritten in place)
-    for q in range(lo, end):
+    end = _select_in_range(pos, box, ii, jj, h, geo, pairs)
+    k = 0  # where the next pair with r > 0 goes (k ≤ q: the rows are rewritten in place)
+    for q in range(end):
         i, j = pairs[0, q], pairs[1, q]
         x, y = geo[0, q], geo[1, q]
         r2 = x * x + y * y
@@ -133,18 +143,19 @@ def _add_pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad, with_curv,
         geo[0, k] = ex
         geo[1, k] = ey
         geo[2, k] = w1
-        geo[3, k] = t
-        geo[4, k] = s
         mi, mj = masses[i], masses[j]
         rho[i] += mj * w
         rho[j] += mi * w
-        if with_grad:
+        if with_grad:  # each term stores the rows its force reads
+            geo[3, k] = t
+            geo[4, k] = s
             gx, gy = w1 * ex, w1 * ey
             grad[i, 0] += mj * gx
             grad[i, 1] += mj * gy
             grad[j, 0] -= mi * gx
             grad[j, 1] -= mi * gy
         if with_curv:
+            geo[4, k] = s
             geo[5, k] = w3 - s * ir  # s′ = w‴ − w″/r + w′/r²
             geo[6, k] = ir
             a, b = s * (ex * ex - ey * ey), s * 2.0 * ex * ey  # even in x: same at both ends
@@ -157,12 +168,11 @@ def _add_pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad, with_curv,
 
 
 @njit(cache=True)
-def _add_pair_forces(masses, coeffs, drho, grad, curv, work, lo, hi, force):
-    """Add the forces of the pairs lo ≤ p < hi that `_add_pair_sums` left in work (pairs in
-    range, r > 0) to `force` (see `forces`)."""
-    geo, pairs = work[0], work[1]
+def _add_pair_forces(masses, coeffs, drho, grad, curv, geo, pairs, end, force):
+    """Add the forces of the `end` pairs that `_add_pair_sums` left in (geo, pairs) (pairs
+    in range, r > 0) to `force` (see `forces`)."""
     a_rho, a_grad, a_curv = coeffs[0], coeffs[1], coeffs[2]
-    for p in range(lo, hi):
+    for p in range(end):
         i, j = pairs[0, p], pairs[1, p]
         w1 = geo[2, p]
         ex, ey = geo[0, p], geo[1, p]
@@ -208,9 +218,10 @@ def _chunked_pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad, with_c
     grad = np.zeros((CHUNKS, n if with_grad else 0, 2))  # only the sums a term needs
     curv = np.zeros((CHUNKS, n if with_curv else 0, 2))
     for c in prange(CHUNKS):
-        work[2][c] = _add_pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad,
-                                    with_curv, bounds[c], bounds[c + 1], rho[c], grad[c],
-                                    curv[c])
+        lo, hi = bounds[c], bounds[c + 1]
+        geo, pairs = _chunk_scratch(work, lo, hi)
+        work[2][c] = _add_pair_sums(pos, box, masses, ii[lo:hi], jj[lo:hi], kid, h, geo,
+                                    pairs, with_grad, with_curv, rho[c], grad[c], curv[c])
     total_rho = masses * kernels.derivatives(kid, 0.0, h)[0]
     total_grad = np.zeros((n, 2))
     total_curv = np.zeros((n, 2))
@@ -230,8 +241,8 @@ def _chunked_pair_forces(npairs, masses, coeffs, drho, grad, curv, work, force):
     bounds = _chunk_bounds(npairs)
     parts = np.zeros((CHUNKS, masses.size, 2))
     for c in prange(CHUNKS):
-        _add_pair_forces(masses, coeffs, drho, grad, curv, work, bounds[c], work[2][c],
-                         parts[c])
+        geo, pairs = _chunk_scratch(work, bounds[c], bounds[c + 1])
+        _add_pair_forces(masses, coeffs, drho, grad, curv, geo, pairs, work[2][c], parts[c])
     force[:] = 0.0
     for c in range(CHUNKS):
         force += parts[c]
@@ -245,8 +256,9 @@ def _serial_pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad, with_cu
     rho = masses * kernels.derivatives(kid, 0.0, h)[0]
     grad = np.zeros((n, 2))
     curv = np.zeros((n, 2))  # A = ρ_xx − ρ_yy, B = 2 ρ_xy
-    work[2][0] = _add_pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad, with_curv,
-                                0, ii.size, rho, grad, curv)
+    geo, pairs = _chunk_scratch(work, 0, ii.size)
+    work[2][0] = _add_pair_sums(pos, box, masses, ii, jj, kid, h, geo, pairs, with_grad,
+                                with_curv, rho, grad, curv)
     return rho, grad, curv
 
 
@@ -298,7 +310,8 @@ def serial_forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, work):
                                         coeffs[1] != 0.0, coeffs[2] != 0.0)
     drho = rho - rho0
     force[:] = 0.0
-    _add_pair_forces(masses, coeffs, drho, grad, curv, work, 0, work[2][0], force)
+    geo, pairs = _chunk_scratch(work, 0, ii.size)
+    _add_pair_forces(masses, coeffs, drho, grad, curv, geo, pairs, work[2][0], force)
     return _energies(coeffs, drho, grad, curv)
 
 
