@@ -34,20 +34,21 @@ CELLS = [(4, 3), (16, 12), (128, 117)]  # 48, 768 and 59 904 particles (as force
 OUT = Path("results/benchmarks")
 # pass: (per pair of the list or in range, flops, bytes loaded and stored by the loop)
 PASSES = {
-    # two minimum images (−, ×, +, floor, ×, −) and |x|²; i, j and both positions in, the
-    # separation and i, j out
-    "select": ("listed", 15, 16 + 32 + 32),
+    # two minimum images (−, ×, +, floor, ×, −) and |x|²; i, j (8 bytes each) and both
+    # positions in, the separation and i, j (4 bytes each in the scratch) out
+    "select": ("listed", 15, 16 + 32 + 16 + 8),
     # |x|², √, Lucy's w, w′, w″, w‴ (18), 1/r, e, w′/r, s, ρ_i and ρ_j; x, i, j in, i, j
-    # and five rows out, both masses, ρ_i and ρ_j read and written
-    "sums": ("in range", 31, 32 + 56 + 16 + 32),
+    # and the three rows of Φ_ρ (e, w′) out, both masses, ρ_i and ρ_j read and written
+    "sums": ("in range", 31, 24 + 8 + 24 + 16 + 32),
     # c = a_ρ(δρ_i m_j + δρ_j m_i) w′, c e, F_i and F_j; i, j, w′, e, masses and δρ in,
     # F_i and F_j read and written
-    "forces": ("in range", 11, 16 + 24 + 16 + 16 + 64),
+    "forces": ("in range", 11, 8 + 24 + 16 + 16 + 64),
 }
-# what must come from beyond L2 per pair once the pair list and scratch no longer fit it: the
-# pair list (i, j) of every listed pair, the five rows and (i, j) written, and the three rows
-# and (i, j) the force pass reads back
-STREAMED = {"listed": 16, "in range": 56 + 40}
+# what must come from beyond L2 per pair once the pair list and scratch no longer fit it:
+# for every listed pair the pair list (i, j) and the separation and (i, j) the selection
+# writes; for every pair in range those read back by the sums pass, the three rows and (i, j)
+# it writes, and the same read back by the force pass
+STREAMED = {"listed": 16 + 24, "in range": 24 + 32 + 32}
 L2 = Path("/sys/devices/system/cpu/cpu0/cache/index2/size")
 
 
@@ -142,7 +143,7 @@ def rows(ceilings):
             "streamed_gbytes": streamed / ns,
             "memory_fraction": streamed / ns / ceilings["memory_gbytes"],
             # the pair list and the scratch (GEO rows and i, j for every listed pair)
-            "beyond_l2": listed * (16 + 8 * potentials.GEO + 16) > l2_bytes(),
+            "beyond_l2": listed * (16 + 8 * potentials.GEO + 8) > l2_bytes(),
         })
         print(out[-1])
     return out
