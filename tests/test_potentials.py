@@ -121,12 +121,12 @@ def large_scene():
     return start, ii, jj, rho0
 
 
-def _forces(scene, terms, compute):
+def _forces(scene, terms, compute, spare=0):
     start, ii, jj, rho0 = scene
     force = np.empty_like(start.positions)
     energies = compute(start.positions, start.box, start.masses, ii, jj,
                        kernels.kernel("m4").id, 3.0, np.array(terms), 0.97 * rho0, force,
-                       potentials.pair_workspace(ii.size))
+                       potentials.pair_workspace(ii.size + spare))
     return force, np.array(energies)
 
 
@@ -159,6 +159,22 @@ def test_small_systems_take_the_serial_passes_bit_for_bit():
     serial_force, serial_energies = _forces(scene, (1.0, 0.5, 0.3), potentials.serial_forces)
     np.testing.assert_array_equal(force, serial_force)
     np.testing.assert_array_equal(energies, serial_energies)
+
+
+@pytest.mark.parametrize("compute", [potentials.forces, potentials.serial_forces])
+def test_a_workspace_longer_than_the_pair_list_gives_the_same_forces(large_scene, compute):
+    """Each chunk of pairs takes its scratch blocks by the pair list's length, not the
+    workspace's: scratch left over from a longer list changes no bit."""
+    exact = _forces(large_scene, (1.0, 0.5, 0.3), compute)
+    longer = _forces(large_scene, (1.0, 0.5, 0.3), compute, spare=12345)
+    np.testing.assert_array_equal(exact[0], longer[0])
+    np.testing.assert_array_equal(exact[1], longer[1])
+
+
+@pytest.mark.parametrize("compute", [potentials.forces, potentials.serial_forces])
+def test_a_workspace_shorter_than_the_pair_list_is_refused(large_scene, compute):
+    with pytest.raises(ValueError, match="pair workspace is shorter than the pair list"):
+        _forces(large_scene, (1.0, 0.5, 0.3), compute, spare=-1)
 
 
 @pytest.mark.parametrize("terms", list(COEFFS))

@@ -89,6 +89,15 @@ def _chunk_scratch(work, lo, hi):
 
 
 @njit(cache=True)
+def _check_workspace(work, npairs):
+    """Refuse scratch made for fewer pairs than the list has (it would be written past its
+    end; numba's parallel loops do not pass exceptions on, so this runs before them)."""
+    if work[1].size < 2 * npairs:
+        raise ValueError("the pair workspace is shorter than the pair list: make it with "
+                         "pair_workspace(len(ii))")
+
+
+@njit(cache=True)
 def _select_in_range(pos, box, ii, jj, h, geo, pairs):
     """Copy the pairs of (ii, jj) with r < h, in order, to pairs[:, :end] with their
     separation x in geo[0:2, :end]; return end.  Branch-free (the write position advances
@@ -285,7 +294,7 @@ def forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, work):
     """Write −∂Φ/∂r_i into `force` (N, 2); return the energies (Φ_ρ, Φ_∇ρ, Φ_∇∇ρ).
 
     coeffs = (a_ρ, a_∇, a_c); work: scratch for at least len(ii) pairs, see
-    `pair_workspace`.
+    `pair_workspace` (a shorter one is refused).
     An exactly coincident pair (r = 0, which a minimiser can reach by symmetry when surface
     particles pair up) adds its density but no force: w′(0) = 0 makes its Φ_ρ force vanish,
     its Φ_∇∇ρ force has no limit there, and its Φ_∇ρ force a_∇ w″(0)(m_j∇ρ_i − m_i∇ρ_j) is
@@ -295,6 +304,7 @@ def forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, work):
     """
     if ii.size < PARALLEL_PAIRS:
         return serial_forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, work)
+    _check_workspace(work, ii.size)
     rho, grad, curv = _chunked_pair_sums(pos, box, masses, ii, jj, kid, h, work,
                                          coeffs[1] != 0.0, coeffs[2] != 0.0)
     drho = rho - rho0
@@ -306,6 +316,7 @@ def forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, work):
 def serial_forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, work):
     """`forces` in one pass of each kind over all pairs, whatever their number: the
     reference of the parallel passes."""
+    _check_workspace(work, ii.size)
     rho, grad, curv = _serial_pair_sums(pos, box, masses, ii, jj, kid, h, work,
                                         coeffs[1] != 0.0, coeffs[2] != 0.0)
     drho = rho - rho0
