@@ -33,7 +33,10 @@ r = h (the crossings of fig9's energy study); the B-splines are also only C2 (M4
 A `Kernel` holds its numba function (w, w′, w″, w‴) of (r, h), its integrated Einstein
 constant, its continuity and its label and colour for figures.  To add a weight function,
 write its numba function and add its entry to `KERNELS`: the numba dispatch `derivatives`,
-the sweeps, the config check and the figures all read the registry.
+the sweeps, the config check and the figures all read the registry.  LLVM inlines a kernel
+into the pair loops by itself unless it is long; one it leaves as a call per pair (M6) is
+marked `inline="always"` — not every kernel, which would add 6 s to a cold compile for
+nothing (see `m6`; `benchmarks/forces.py` shows a kernel that lags the others).
 """
 
 from dataclasses import dataclass
