@@ -84,6 +84,35 @@ def test_the_numba_dispatch_calls_each_entry_by_its_number(kernel):
     assert [k.id for k in kernels.KERNELS.values()] == list(range(len(KERNELS)))
 
 
+@njit(inline="always")
+def _weighted_sums(function, r, h, out):
+    """A template of `kernels.by_kernel`: a loop over r with the kernel's function in it."""
+    for k in range(r.size):
+        w = function(r[k], h)
+        out[k] = w[0] + 2.0 * w[1] + 3.0 * w[2] + 4.0 * w[3]
+
+
+_sums_by_kernel = kernels.by_kernel(_weighted_sums)
+
+
+@njit
+def _sums_of(kid, r, h, out):
+    _sums_by_kernel(kid, r, h, out)
+
+
+@pytest.mark.parametrize("kernel", KERNELS)
+def test_by_kernel_runs_a_template_with_the_kernel_of_each_number(kernel):
+    """by_kernel(template)(kid, …) is template(function of kernel kid, …): bit for bit the
+    numbers of the entry's own function, at every r (beyond h too)."""
+    entry = kernels.kernel(kernel)
+    r = np.linspace(0.0, 3.3, 41)
+    out = np.empty_like(r)
+    _sums_of(entry.id, r, 3.0, out)
+    direct = [sum(c * v for c, v in zip((1.0, 2.0, 3.0, 4.0), entry.function(x, 3.0),
+                                        strict=True)) for x in r]
+    np.testing.assert_array_equal(out, direct)
+
+
 def test_unknown_kernel_is_refused():
     with pytest.raises(ValueError, match="kernel must be one of"):
         kernels.weight("gaussian", 1.0, 3.0)

@@ -32,13 +32,14 @@ r = h (the crossings of fig9's energy study); the B-splines are also only C2 (M4
 
 A `Kernel` holds its numba function (w, w′, w″, w‴) of (r, h), its integrated Einstein
 constant, its continuity and its label and colour for figures.  To add a weight function,
-write its numba function and add its entry to `KERNELS`: the numba dispatch `derivatives`,
-the sweeps, the config check and the figures all read the registry.  LLVM inlines a kernel
-into the pair loops by itself unless it is long; one it leaves as a call per pair (M6) is
-marked `inline="always"` — not every kernel, which would add 6 s to a cold compile for
-nothing (see `m6`; `benchmarks/forces.py` shows a kernel that lags the others).
+write its numba function and add its entry to `KERNELS`: the numba dispatches `derivatives`
+and `by_kernel`, the sweeps, the config check and the figures all read the registry.  LLVM
+inlines a kernel into the pair loops by itself unless it is long; one it leaves as a call
+per pair (M6) is marked `inline="always"` — not every kernel, which would add 6 s to a cold
+compile for nothing (see `m6`; `benchmarks/forces.py` shows a kernel that lags the others).
 """
 
+import inspect
 from dataclasses import dataclass
 
 import numpy as np
@@ -233,24 +234,38 @@ def kernel(name):
     return lookup(KERNELS, name, "kernel")
 
 
-def _dispatch(functions):
-    """f(kid, r, h) = functions[kid](r, h) for numba code: one flat function over the
-    registry's functions by their numbers (the last takes every other kid).  It is written
-    out as source rather than chained closures: numba names compiled closures by their
-    qualified name, so a chain of several same-named closures can be linked to the wrong
-    one when cached code is loaded (seen with three or more kernels).  It is inlined into
-    its callers (numba IR), so that their loops see the kernel's arithmetic: the same
-    results bit for bit, 3-15 % faster forces."""
+def by_kernel(template):
+    """g(kid, *args) = template(f, *args) for numba code, f the (w, w′, w″, w‴)(r, h)
+    function of the registry's kernel numbered kid (the last takes every other kid).
+
+    `template` is an `njit(inline="always")` function whose first argument is a kernel's
+    function.  g branches once on kid, and each branch holds its own inlined copy of
+    `template` with that kernel's arithmetic in it: a loop over pairs inside `template` then
+    sees one kernel and no branch on kid, which LLVM can vectorise (see
+    `spamcore.core.potentials`).  g is itself inlined into its callers (numba IR).  It is
+    written out as source rather than chained closures: numba names compiled closures by
+    their qualified name, so a chain of several same-named closures can be linked to the
+    wrong one when cached code is loaded (seen with three or more kernels)."""
+    functions = tuple(k.function for k in KERNELS.values())
+    args = ", ".join(list(inspect.signature(template.py_func).parameters)[1:])
     last = len(functions) - 1
-    body = "".join(f"    if kid == {n}:\n        return f{n}(r, h)\n" for n in range(last))
-    source = f"def derivatives(kid, r, h):\n{body}    return f{last}(r, h)\n"
-    namespace = {f"f{n}": f for n, f in enumerate(functions)}
+    body = "".join(f"    if kid == {n}:\n        return template(f{n}, {args})\n"
+                   for n in range(last))
+    source = f"def by_kernel(kid, {args}):\n{body}    return template(f{last}, {args})\n"
+    namespace = {"template": template, **{f"f{n}": f for n, f in enumerate(functions)}}
     exec(compile(source, f"<{__name__} dispatch>", "exec"), namespace)  # noqa: S102
-    return njit(inline="always")(namespace["derivatives"])
+    return njit(inline="always")(namespace["by_kernel"])
 
 
-derivatives = _dispatch(tuple(k.function for k in KERNELS.values()))
-derivatives.__doc__ = "(w, w′, w″, w‴) at distance r of the kernel numbered kid (numba)."
+@njit(inline="always")
+def _evaluate(function, r, h):
+    return function(r, h)
+
+
+derivatives = by_kernel(_evaluate)
+derivatives.__doc__ = ("(w, w′, w″, w‴) at distance r of the kernel numbered kid (numba; "
+                       "inlined into its callers, so that their loops see the kernel's "
+                       "arithmetic: 3-15 % faster forces).")
 
 
 @njit(cache=True)
