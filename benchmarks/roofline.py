@@ -13,7 +13,7 @@ The ceilings are measured on this core by numba loops, single thread:
 The work per pair is counted from `spamcore/core/potentials.py` for Φ_ρ with Lucy's
 kernel (`PASSES`): flops (a square root, division or floor counts one) and the bytes the
 loops load and store.  The selection runs over every pair of the list (cutoff h + skin),
-the two other passes over the pairs in range; the table gives both per pair in range.
+the three other passes over the pairs in range; the table gives both per pair in range.
 """
 
 import csv
@@ -37,18 +37,21 @@ PASSES = {
     # two minimum images (−, ×, +, floor, ×, −) and |x|²; i, j (8 bytes each) and both
     # positions in, the separation and i, j (4 bytes each in the scratch) out
     "select": ("listed", 15, 16 + 32 + 16 + 8),
-    # |x|², √, Lucy's w, w′, w″, w‴ (18), 1/r, e, w′/r, s, ρ_i and ρ_j; x, i, j in, i, j
-    # and the three rows of Φ_ρ (e, w′) out, both masses, ρ_i and ρ_j read and written
-    "sums": ("in range", 31, 24 + 8 + 24 + 16 + 32),
-    # c = a_ρ(δρ_i m_j + δρ_j m_i) w′, c e, F_i and F_j; i, j, w′, e, masses and δρ in,
-    # F_i and F_j read and written
-    "forces": ("in range", 11, 8 + 24 + 16 + 16 + 64),
+    # (vectorised) |x|², √, Lucy's w, w′, w″, w‴ (18), 1/r, e, w′/r, s, s′; x in, the
+    # eight rows out
+    "geometry": ("in range", 29, 16 + 64),
+    # ρ_i and ρ_j; i, j, w and 1/r (the test for r = 0) in, both masses, ρ_i and ρ_j read
+    # and written
+    "sums": ("in range", 4, 8 + 16 + 16 + 32),
+    # c = a_ρ(δρ_i m_j + δρ_j m_i) w′, c e, F_i and F_j; 1/r, i, j, w′, e, masses and δρ
+    # in, F_i and F_j read and written
+    "forces": ("in range", 11, 8 + 8 + 24 + 16 + 16 + 64),
 }
 # what must come from beyond L2 per pair once the pair list and scratch no longer fit it:
-# for every listed pair the pair list (i, j) and the separation and (i, j) the selection
-# writes; for every pair in range those read back by the sums pass, the three rows and (i, j)
-# it writes, and the same read back by the force pass
-STREAMED = {"listed": 16 + 24, "in range": 24 + 32 + 32}
+# for every listed pair the pair list (i, j); for every pair in range the eight rows and
+# (i, j) the sums pass leaves in the scratch (a window of pairs is selected, computed and
+# summed while in L1), and the four rows and (i, j) the force pass reads back
+STREAMED = {"listed": 16, "in range": 64 + 8 + 32 + 8}
 L2 = Path("/sys/devices/system/cpu/cpu0/cache/index2/size")
 
 

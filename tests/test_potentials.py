@@ -190,3 +190,22 @@ def test_pairs_beyond_the_range_change_nothing(terms):
     (force, energies), (wide, wide_energies) = by_cutoff[3.0], by_cutoff[6.0]
     assert np.abs(wide - force).max() <= 1e-13 * np.abs(force).max()
     np.testing.assert_allclose(wide_energies, energies, rtol=1e-13)
+
+
+@pytest.mark.parametrize("terms", list(COEFFS))
+def test_pairs_beyond_the_range_anywhere_in_the_list_change_no_bit(terms):
+    """Pairs out of range inserted anywhere among the pairs of cutoff h (which moves every
+    boundary of the windows the sums pass works in) change no bit: the pairs in range are
+    the same, in the same order."""
+    start = _system("triangular", 3.0)
+    ii, jj = neighbours.pair_list(start.positions, start.box, 3.0)
+    wide_i, wide_j = neighbours.pair_list(start.positions, start.box, 4.5)
+    d = neighbours.minimum_image(start.positions[wide_i] - start.positions[wide_j], start.box)
+    far = np.hypot(d[:, 0], d[:, 1]) >= 3.0
+    slots = np.random.default_rng(5).integers(0, ii.size + 1, far.sum())
+    mixed_i, mixed_j = (np.insert(a, slots, b[far]) for a, b in ((ii, wide_i), (jj, wide_j)))
+    assert mixed_i.size > 3 * potentials.WINDOW and far.sum() > ii.size / 2
+    exact = _forces((start, ii, jj, 1.0), astuple(COEFFS[terms]), potentials.forces)
+    mixed = _forces((start, mixed_i, mixed_j, 1.0), astuple(COEFFS[terms]), potentials.forces)
+    np.testing.assert_array_equal(exact[0], mixed[0])
+    np.testing.assert_array_equal(exact[1], mixed[1])

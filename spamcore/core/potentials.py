@@ -43,7 +43,8 @@ from spamcore.core.neighbours import minimum_image
 
 TERMS = ("rho", "grad", "curv")  # order of the coefficients and of the energies returned
 POTENTIALS = ("rho", "rho_grad", "rho_curv", "rho_grad_curv")  # the terms switched on
-GEO = 7  # float rows of the per-pair scratch: e_x, e_y, w′, w′/r, s = w″ − w′/r, s′, 1/r
+GEO = 8  # float rows of the per-pair scratch: e_x, e_y, w, w′, 1/r, w′/r, s = w″ − w′/r, s′
+WINDOW = 256  # listed pairs selected, then computed, then summed at a time
 PARALLEL_PAIRS = 100_000  # from this many pairs (about 6000 particles at h = 3) the passes
 CHUNKS = 2  # run in this many chunks of pairs, in parallel: results independent of threads
 
@@ -98,14 +99,15 @@ def _check_workspace(work, npairs):
 
 
 @njit(cache=True)
-def _select_in_range(pos, box, ii, jj, h, geo, pairs):
-    """Copy the pairs of (ii, jj) with r < h, in order, to pairs[:, :end] with their
-    separation x in geo[0:2, :end]; return end.  Branch-free (the write position advances
-    by r < h): a pair list with a skin holds ~30 % of pairs out of range, in no pattern a
-    branch predictor could follow."""
+def _select_in_range(pos, box, ii, jj, h, geo, pairs, start):
+    """Copy the pairs of (ii, jj) with r < h, in order, to pairs[:, start:end] with their
+    separation x in geo[0:2, start:end]; return end.  Branch-free (the write position
+    advances by r < h): a pair list with a skin holds ~30 % of pairs out of range, in no
+    pattern a branch predictor could follow.  The positions are unsigned, so that numba
+    indexes with them without a test for negative indices."""
     h2 = h * h
     lx, ly = box[0], box[1]
-    end = 0
+    end = np.uint64(start)
     for p in range(ii.size):
         i, j = np.uint32(ii[p]), np.uint32(jj[p])  # unsigned (see `pair_workspace`)
         x = minimum_image(pos[i, 0] - pos[j, 0], lx)
@@ -114,8 +116,74 @@ def _select_in_range(pos, box, ii, jj, h, geo, pairs):
         geo[1, end] = y
         pairs[0, end] = i
         pairs[1, end] = j
-        end += x * x + y * y < h2
+        end += np.uint64(x * x + y * y < h2)
     return end
+
+
+@njit(inline="always")
+def _geometry_rows(function, h, geo, start, end):
+    """Overwrite the separations x of pairs start:end in geo[0:2] with the rows of GEO of
+    w = function(r, h): e = x/r, w, w′, 1/r, w′/r, s = w″ − w′/r and
+    s′ = w‴ − w″/r + w′/r², so that H v = (w′/r) v + s e (e·v).  A coincident pair (r = 0)
+    gets 1/r = ∞ (see `forces`).  Every row is written whatever the terms: a loop that
+    writes some of them under a test does not vectorise."""
+    for q in range(np.uint64(start), np.uint64(end)):
+        x, y = geo[0, q], geo[1, q]
+        r = np.sqrt(x * x + y * y)
+        w, w1, w2, w3 = function(r, h)
+        ir = 1.0 / r
+        t = w1 * ir
+        s = w2 - t
+        geo[0, q] = x * ir
+        geo[1, q] = y * ir
+        geo[2, q] = w
+        geo[3, q] = w1
+        geo[4, q] = ir
+        geo[5, q] = t
+        geo[6, q] = s
+        geo[7, q] = w3 - s * ir
+
+
+_geometry_by_kernel = kernels.by_kernel(_geometry_rows)
+
+
+@njit(cache=True, error_model="numpy")
+def _pair_geometry(kid, h, geo, start, end):
+    """`_geometry_rows` of the kernel numbered kid: a loop of one kernel's arithmetic, with
+    neither a branch on kid nor a test of 1/r (numpy's error model: 1/0 is ∞, not an
+    exception), which LLVM vectorises — 2.7-3.9 times faster than pair by pair, bit for bit
+    the same numbers."""
+    _geometry_by_kernel(kid, h, geo, start, end)
+
+
+@njit(cache=True)
+def _add_window_sums(masses, geo, pairs, start, end, with_grad, with_curv, rho, grad, curv):
+    """Add the pairs start:end of the scratch (pairs, rows of `_geometry_rows`) to ρ_i and
+    (if with_grad) ∇ρ_i, (if with_curv) the curvatures A_i, B_i.  A coincident pair (r = 0)
+    adds its density only (see `forces`)."""
+    for q in range(np.uint64(start), np.uint64(end)):
+        i, j = pairs[0, q], pairs[1, q]
+        mi, mj = masses[i], masses[j]
+        w = geo[2, q]
+        rho[i] += mj * w
+        rho[j] += mi * w
+        if geo[4, q] == np.inf:  # coincident: density only, no force
+            continue
+        ex, ey = geo[0, q], geo[1, q]
+        if with_grad:
+            w1 = geo[3, q]
+            gx, gy = w1 * ex, w1 * ey
+            grad[i, 0] += mj * gx
+            grad[i, 1] += mj * gy
+            grad[j, 0] -= mi * gx
+            grad[j, 1] -= mi * gy
+        if with_curv:
+            s = geo[6, q]
+            a, b = s * (ex * ex - ey * ey), s * 2.0 * ex * ey  # even in x: same at both ends
+            curv[i, 0] += mj * a
+            curv[i, 1] += mj * b
+            curv[j, 0] += mi * a
+            curv[j, 1] += mi * b
 
 
 @njit(cache=True)
@@ -123,67 +191,35 @@ def _add_pair_sums(pos, box, masses, ii, jj, kid, h, geo, pairs, with_grad, with
                    rho, grad, curv):
     """Add the pairs (ii, jj) to ρ_i and (if with_grad) ∇ρ_i, (if with_curv) the
     curvatures A_i, B_i (arrays updated in place); return the number of their pairs in
-    range with r > 0.
+    range.
 
-    Those pairs (`_select_in_range`) go in order to pairs[:, :end], and to geo[:, :end]
-    what the force pass needs of each (rows of GEO; a row per quantity, so that a pass
-    reads only the rows its terms use), so that H v = (w′/r) v + s e (e·v).  A coincident
-    pair (r = 0) adds its density only (see `forces`).
+    WINDOW listed pairs at a time, their pairs in range (`_select_in_range`) go in order
+    to pairs[:, :end] and to geo[:, :end], which `_pair_geometry` then fills with the rows
+    of `_geometry_rows` (a row per quantity, so that a pass reads only the rows its terms
+    use) while the window's rows are still in the L1 cache for the sums.
     """
-    w0 = kernels.derivatives(kid, 0.0, h)[0]
-    end = _select_in_range(pos, box, ii, jj, h, geo, pairs)
-    k = 0  # where the next pair with r > 0 goes (k ≤ q: the rows are rewritten in place)
-    for q in range(end):
-        i, j = pairs[0, q], pairs[1, q]
-        x, y = geo[0, q], geo[1, q]
-        r2 = x * x + y * y
-        if r2 == 0.0:  # coincident: density only, no force
-            rho[i] += masses[j] * w0
-            rho[j] += masses[i] * w0
-            continue
-        r = np.sqrt(r2)
-        w, w1, w2, w3 = kernels.derivatives(kid, r, h)
-        ir = 1.0 / r
-        ex, ey = x * ir, y * ir
-        t = w1 * ir
-        s = w2 - t
-        pairs[0, k] = i
-        pairs[1, k] = j
-        geo[0, k] = ex
-        geo[1, k] = ey
-        geo[2, k] = w1
-        mi, mj = masses[i], masses[j]
-        rho[i] += mj * w
-        rho[j] += mi * w
-        if with_grad:  # each term stores the rows its force reads
-            geo[3, k] = t
-            geo[4, k] = s
-            gx, gy = w1 * ex, w1 * ey
-            grad[i, 0] += mj * gx
-            grad[i, 1] += mj * gy
-            grad[j, 0] -= mi * gx
-            grad[j, 1] -= mi * gy
-        if with_curv:
-            geo[4, k] = s
-            geo[5, k] = w3 - s * ir  # s′ = w‴ − w″/r + w′/r²
-            geo[6, k] = ir
-            a, b = s * (ex * ex - ey * ey), s * 2.0 * ex * ey  # even in x: same at both ends
-            curv[i, 0] += mj * a
-            curv[i, 1] += mj * b
-            curv[j, 0] += mi * a
-            curv[j, 1] += mi * b
-        k += 1
-    return k
+    end = np.uint64(0)
+    for lo in range(0, ii.size, WINDOW):
+        hi = min(lo + WINDOW, ii.size)
+        start = end
+        end = _select_in_range(pos, box, ii[lo:hi], jj[lo:hi], h, geo, pairs, start)
+        _pair_geometry(kid, h, geo, start, end)
+        _add_window_sums(masses, geo, pairs, start, end, with_grad, with_curv, rho, grad,
+                         curv)
+    return end
 
 
 @njit(cache=True)
 def _add_pair_forces(masses, coeffs, drho, grad, curv, geo, pairs, end, force):
     """Add the forces of the `end` pairs that `_add_pair_sums` left in (geo, pairs) (pairs
-    in range, r > 0) to `force` (see `forces`)."""
+    in range; a coincident one adds none) to `force` (see `forces`)."""
     a_rho, a_grad, a_curv = coeffs[0], coeffs[1], coeffs[2]
-    for p in range(end):
+    for p in range(np.uint64(end)):
+        ir = geo[4, p]
+        if ir == np.inf:
+            continue
         i, j = pairs[0, p], pairs[1, p]
-        w1 = geo[2, p]
+        w1 = geo[3, p]
         ex, ey = geo[0, p], geo[1, p]
         mi, mj = masses[i], masses[j]
         c = a_rho * (drho[i] * mj + drho[j] * mi) * w1
@@ -191,12 +227,12 @@ def _add_pair_forces(masses, coeffs, drho, grad, curv, geo, pairs, end, force):
         if a_grad != 0.0:
             vx = mj * grad[i, 0] - mi * grad[j, 0]
             vy = mj * grad[i, 1] - mi * grad[j, 1]
-            t, s = geo[3, p], geo[4, p]
+            t, s = geo[5, p], geo[6, p]
             sev = s * (ex * vx + ey * vy)
             fx += a_grad * (t * vx + sev * ex)
             fy += a_grad * (t * vy + sev * ey)
         if a_curv != 0.0:
-            s, ds, ir = geo[4, p], geo[5, p], geo[6, p]
+            s, ds = geo[6, p], geo[7, p]
             c2, s2 = ex * ex - ey * ey, 2.0 * ex * ey
             pa = mj * curv[i, 0] + mi * curv[j, 0]
             qb = mj * curv[i, 1] + mi * curv[j, 1]
