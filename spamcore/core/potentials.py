@@ -121,12 +121,12 @@ def _select_in_range(pos, box, ii, jj, h, geo, pairs, start):
 
 
 @njit(inline="always")
-def _geometry_rows(function, h, geo, start, end):
+def _geometry_rows(function, h, geo, start, end, every_row):
     """Overwrite the separations x of pairs start:end in geo[0:2] with the rows of GEO of
-    w = function(r, h): e = x/r, w, w′, 1/r, w′/r, s = w″ − w′/r and
-    s′ = w‴ − w″/r + w′/r², so that H v = (w′/r) v + s e (e·v).  A coincident pair (r = 0)
-    gets 1/r = ∞ (see `forces`).  Every row is written whatever the terms: a loop that
-    writes some of them under a test does not vectorise."""
+    w = function(r, h): e = x/r, w, w′, 1/r and, if every_row (what Φ_∇ρ and Φ_∇∇ρ read),
+    w′/r, s = w″ − w′/r and s′ = w‴ − w″/r + w′/r², so that H v = (w′/r) v + s e (e·v).  A
+    coincident pair (r = 0) gets 1/r = ∞ (see `forces`).  every_row must be a constant
+    where this is inlined (`_pair_geometry`): a loop that tests it stays scalar."""
     for q in range(np.uint64(start), np.uint64(end)):
         x, y = geo[0, q], geo[1, q]
         r = np.sqrt(x * x + y * y)
@@ -139,21 +139,25 @@ def _geometry_rows(function, h, geo, start, end):
         geo[2, q] = w
         geo[3, q] = w1
         geo[4, q] = ir
-        geo[5, q] = t
-        geo[6, q] = s
-        geo[7, q] = w3 - s * ir
+        if every_row:
+            geo[5, q] = t
+            geo[6, q] = s
+            geo[7, q] = w3 - s * ir
 
 
 _geometry_by_kernel = kernels.by_kernel(_geometry_rows)
 
 
 @njit(cache=True, error_model="numpy")
-def _pair_geometry(kid, h, geo, start, end):
+def _pair_geometry(kid, h, geo, start, end, every_row):
     """`_geometry_rows` of the kernel numbered kid: a loop of one kernel's arithmetic, with
-    neither a branch on kid nor a test of 1/r (numpy's error model: 1/0 is ∞, not an
-    exception), which LLVM vectorises — 2.7-3.9 times faster than pair by pair, bit for bit
-    the same numbers."""
-    _geometry_by_kernel(kid, h, geo, start, end)
+    neither a branch on kid or every_row nor a test of 1/r (numpy's error model: 1/0 is ∞,
+    not an exception), which LLVM vectorises — 2.7-3.9 times faster than pair by pair, bit
+    for bit the same numbers."""
+    if every_row:
+        _geometry_by_kernel(kid, h, geo, start, end, True)
+    else:
+        _geometry_by_kernel(kid, h, geo, start, end, False)
 
 
 @njit(cache=True)
@@ -203,7 +207,7 @@ def _add_pair_sums(pos, box, masses, ii, jj, kid, h, geo, pairs, with_grad, with
         hi = min(lo + WINDOW, ii.size)
         start = end
         end = _select_in_range(pos, box, ii[lo:hi], jj[lo:hi], h, geo, pairs, start)
-        _pair_geometry(kid, h, geo, start, end)
+        _pair_geometry(kid, h, geo, start, end, with_grad or with_curv)
         _add_window_sums(masses, geo, pairs, start, end, with_grad, with_curv, rho, grad,
                          curv)
     return end
