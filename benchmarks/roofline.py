@@ -37,9 +37,9 @@ PASSES = {
     # two minimum images (−, ×, +, floor, ×, −) and |x|²; i, j (8 bytes each) and both
     # positions in, the separation and i, j (4 bytes each in the scratch) out
     "select": ("listed", 15, 16 + 32 + 16 + 8),
-    # (vectorised) |x|², √, Lucy's w, w′, w″, w‴ (18), 1/r, e, w′/r, s, s′; x in, the
-    # eight rows out
-    "geometry": ("in range", 29, 16 + 64),
+    # (vectorised) |x|², √, q and 1 − q, Lucy's w and w′ (9), 1/r, e; x in, the five rows
+    # of Φ_ρ out (e, w, w′, 1/r)
+    "geometry": ("in range", 18, 16 + 40),
     # ρ_i and ρ_j; i, j, w and 1/r (the test for r = 0) in, both masses, ρ_i and ρ_j read
     # and written
     "sums": ("in range", 4, 8 + 16 + 16 + 32),
@@ -48,10 +48,10 @@ PASSES = {
     "forces": ("in range", 11, 8 + 8 + 24 + 16 + 16 + 64),
 }
 # what must come from beyond L2 per pair once the pair list and scratch no longer fit it:
-# for every listed pair the pair list (i, j); for every pair in range the eight rows and
+# for every listed pair the pair list (i, j); for every pair in range the five rows and
 # (i, j) the sums pass leaves in the scratch (a window of pairs is selected, computed and
 # summed while in L1), and the four rows and (i, j) the force pass reads back
-STREAMED = {"listed": 16, "in range": 64 + 8 + 32 + 8}
+STREAMED = {"listed": 16, "in range": 40 + 8 + 32 + 8}
 L2 = Path("/sys/devices/system/cpu/cpu0/cache/index2/size")
 
 
