@@ -95,7 +95,7 @@ def relax(positions, box, masses, potential, ftol=1e-9, max_iterations=20000):
     return x.reshape(shape), sum(energies.values()), float(np.abs(force).max())
 
 
-def lbfgsb(fun, x0, gtol, max_iterations, maxcor=30, maxls=20, max_evaluations=15000):
+def lbfgsb(fun, x0, gtol, max_iterations, *, maxcor=30, maxls=20, max_evaluations=15000):
     """x at the end of scipy's L-BFGS-B from x0 on (f, ∇f) = fun(x), stopped when the largest
     gradient component is at most gtol (no test on f), after max_iterations iterations, or
     once the iteration that passes max_evaluations evaluations is complete.
