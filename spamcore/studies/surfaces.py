@@ -129,8 +129,10 @@ def lbfgsb(fun, x0, gtol, max_iterations, *, maxcor=30, maxls=20, max_evaluation
             f_now, g_now = f, np.array(g, dtype=np.float64)  # a copy, as scipy's
         elif task[0] == 1:  # a new iteration
             iterations += 1
-            if iterations >= max_iterations or evaluations > max_evaluations:
-                task[0], task[1] = 5, 504 if iterations >= max_iterations else 502
+            if iterations >= max_iterations:  # stop (5), on the iteration limit (504)
+                task[0], task[1] = 5, 504
+            elif evaluations > max_evaluations:  # or on the evaluation limit (502)
+                task[0], task[1] = 5, 502
         else:
             return x
 
