@@ -6,9 +6,12 @@ us_per_particle_eval, ...), neighbours.csv and forces.md (the ratios) and prints
 
 The scene: the fig4 perturbed honeycomb (displacements 0.02), h = 3, from its 4 x 3 box to
 about 60 000 particles, pair lists of cutoff h + skin.  Codes, all single thread:
-* spamcore: `potentials.forces` (numba, one thread); also a velocity-Verlet step
-  (`integrators.advance`); and where the pair list is long enough for the parallel passes
-  (N ≥ 12 288), both on 1 and 2 threads (threads.csv);
+* spamcore: `potentials.forces` (numba, one thread), timed both as a call from Python
+  (us_per_particle_eval) and called over and over from a numba loop, as a run's loop calls
+  it (us_per_particle_eval_loop: without the ~1 µs of a Python call, like LAMMPS's pair time,
+  which its run loop measures); also a velocity-Verlet step (`integrators.advance`); and
+  where the pair list is long enough for the parallel passes (N ≥ 12 288), both on 1 and 2
+  threads (threads.csv);
 * numpy_reference: `numpy_reference.py`, all pairs by dense NumPy arrays (up to 3072
   particles; Φ_ρ and Φ_ρ + Φ_∇ρ);
 * lammps: Φ_ρ as an eam/alloy table (`lammps_eam.py`, 20 000 points), the pair time of a
@@ -25,6 +28,7 @@ from pathlib import Path
 
 import numba
 import numpy as np
+from numba import njit
 from scipy.spatial import cKDTree
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -44,6 +48,16 @@ AGREEMENT = 1e-6  # largest |F_ref − F| / max |F| before a reference is timed
 OUT = Path("results/benchmarks")
 
 
+@njit
+def repeated_forces(repeats, pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, work):
+    """`potentials.forces` called `repeats` times from numba code, as a run's loop calls it."""
+    energies = (0.0, 0.0, 0.0)
+    for _ in range(repeats):
+        energies = potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force,
+                                     work)
+    return energies
+
+
 class Scene:
     """The perturbed honeycomb of `cells`, its pair list and a potential of `terms`."""
 
@@ -57,7 +71,7 @@ class Scene:
         self.force = np.empty_like(self.start.positions)
         self.args = (self.start.positions, self.start.box, self.start.masses, self.ii, self.jj,
                      kernels.kernel(kernel).id, H, self.pot.coefficients.array(), self.pot.rho0,
-                     self.force, potentials.pair_workspace(self.ii.size))
+                     self.force, potentials.pair_workspace(self.ii.size, self.n))
 
     def forces(self):
         energies = potentials.forces(*self.args)
@@ -66,11 +80,16 @@ class Scene:
     def us_eval(self):
         return 1e6 * best_time(lambda: potentials.forces(*self.args)) / self.n
 
+    def us_eval_loop(self, particle_evaluations=200_000):
+        """µs per particle of an evaluation in a numba loop of evaluations."""
+        repeats = max(1, particle_evaluations // self.n)
+        return 1e6 * best_time(lambda: repeated_forces(repeats, *self.args)) / repeats / self.n
+
     def us_verlet_step(self, steps=20):
         s = self.start
         pos, vel, force = s.positions.copy(), s.velocities.copy(), self.force.copy()
         potentials.forces(pos, s.box, s.masses, self.ii, self.jj, *self.args[5:9], force,
-                          potentials.pair_workspace(self.ii.size))
+                          potentials.pair_workspace(self.ii.size, self.n))
 
         def run():
             integrators.advance(pos, vel, force, s.masses, s.box, *self.args[5:9],
@@ -172,6 +191,7 @@ def main(quick=False, use_lammps=True):
                 for terms in TERMS:
                     scene = Scene(cells, kernel, terms)
                     rows.append(row("spamcore", terms, scene, scene.us_eval(),
+                                    us_per_particle_eval_loop=scene.us_eval_loop(),
                                     us_per_particle_step=scene.us_verlet_step()))
                     if terms != "rho_grad_curv" and scene.n <= NUMPY_MAX:
                         rows.append(numpy_row(scene, terms))
@@ -233,19 +253,27 @@ def markdown(rows, search, scaling=()):
              f"{rows[0]['pairs_per_particle']:.0f} pairs per particle in the half pair list of "
              f"cutoff h + skin = {H + SKIN:g}; ratios below 1 mean spamcore is faster.", ""]
     sizes = sorted({r["n_particles"] for r in rows})
+    loop = "us_per_particle_eval_loop"
+    lines += ["Each evaluation is timed as a call from Python (call) and called over and over "
+              "in a numba loop, as a run's loop calls it (loop); LAMMPS's pair time is "
+              "measured inside its run loop.  The Φρ+Φ∇ρ, all-three and curvature columns "
+              "are loop times.", ""]
     for kernel in KERNELS:
         lines += [f"## {kernel}", "",
-                  "| N | spamcore Φρ | LAMMPS Φρ | spamcore / LAMMPS | spamcore Φρ+Φ∇ρ | "
-                  "NumPy Φρ+Φ∇ρ | spamcore / NumPy | spamcore all three | curvature cost |",
-                  "|---|---|---|---|---|---|---|---|---|"]
+                  "| N | spamcore Φρ call | spamcore Φρ loop | LAMMPS Φρ | spamcore / LAMMPS "
+                  "call | spamcore / LAMMPS loop | spamcore Φρ+Φ∇ρ | NumPy Φρ+Φ∇ρ | "
+                  "spamcore / NumPy | spamcore all three | curvature cost |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|"]
         for n in sizes:
             s_rho = _get(rows, "spamcore", "rho", kernel, n)
+            s_rho_loop = _get(rows, "spamcore", "rho", kernel, n, loop)
             l_rho = _get(rows, "lammps", "rho", kernel, n)
-            s_grad = _get(rows, "spamcore", "rho_grad", kernel, n)
+            s_grad = _get(rows, "spamcore", "rho_grad", kernel, n, loop)
             np_grad = _get(rows, "numpy_reference", "rho_grad", kernel, n)
-            s_curv = _get(rows, "spamcore", "rho_grad_curv", kernel, n)
-            lines.append(f"| {n} | {_fmt(s_rho)} | {_fmt(l_rho)} | "
-                         f"{_fmt(_ratio(s_rho, l_rho), 2)} | {_fmt(s_grad)} | "
+            s_curv = _get(rows, "spamcore", "rho_grad_curv", kernel, n, loop)
+            lines.append(f"| {n} | {_fmt(s_rho)} | {_fmt(s_rho_loop)} | {_fmt(l_rho)} | "
+                         f"{_fmt(_ratio(s_rho, l_rho), 2)} | "
+                         f"{_fmt(_ratio(s_rho_loop, l_rho), 2)} | {_fmt(s_grad)} | "
                          f"{_fmt(np_grad, 2)} | {_fmt(_ratio(s_grad, np_grad), 4)} | "
                          f"{_fmt(s_curv)} | {_fmt(_ratio(s_curv, s_grad), 2)} |")
         lines.append("")

@@ -121,7 +121,7 @@ def scene(cells):
     pos, box, masses = start.positions, start.box, start.masses
     ii, jj = neighbours.pair_list(pos, box, H + SKIN)
     in_range = int(np.sum(np.hypot(*neighbours.minimum_image(pos[ii] - pos[jj], box).T) < H))
-    force, work = np.empty_like(pos), potentials.pair_workspace(ii.size)
+    force, work = np.empty_like(pos), potentials.pair_workspace(ii.size, len(pos))
     args = (pos, box, masses, ii, jj, kernels.kernel("lucy").id, H,
             Coefficients(1.0).array(), rho0, force, work)
     return best_time(lambda: potentials.forces(*args)), len(pos), ii.size, in_range

@@ -121,12 +121,12 @@ def large_scene():
     return start, ii, jj, rho0
 
 
-def _forces(scene, terms, compute, spare=0):
+def _forces(scene, terms, compute, spare=0, spare_particles=0):
     start, ii, jj, rho0 = scene
     force = np.empty_like(start.positions)
+    work = potentials.pair_workspace(ii.size + spare, len(start.masses) + spare_particles)
     energies = compute(start.positions, start.box, start.masses, ii, jj,
-                       kernels.kernel("m4").id, 3.0, np.array(terms), 0.97 * rho0, force,
-                       potentials.pair_workspace(ii.size + spare))
+                       kernels.kernel("m4").id, 3.0, np.array(terms), 0.97 * rho0, force, work)
     return force, np.array(energies)
 
 
@@ -161,6 +161,27 @@ def test_small_systems_take_the_serial_passes_bit_for_bit():
     np.testing.assert_array_equal(energies, serial_energies)
 
 
+def test_a_reused_workspace_gives_the_forces_of_a_fresh_one():
+    """The serial passes keep ρ_i, ∇ρ_i and the curvatures in the workspace: whatever a
+    call left there (NaN here, then another call's sums with other terms) changes no bit."""
+    start = system.perturbed_lattice("square", (8, 8), 0.05, 2, 1.0)
+    ii, jj = neighbours.pair_list(start.positions, start.box, 3.3)
+    kid, box, masses = kernels.kernel("m4").id, start.box, start.masses
+    used = potentials.pair_workspace(ii.size, len(masses))
+    for scratch in used[3:]:
+        scratch.fill(np.nan)
+    for terms in ([0.3, 2.0, 1.5], [1.0, 0.0, 0.0], [1.0, 0.5, 0.0]):
+        results = []
+        for work in (used, potentials.pair_workspace(ii.size, len(masses))):
+            force = np.empty_like(start.positions)
+            energies = potentials.forces(start.positions, box, masses, ii, jj, kid, 3.0,
+                                         np.array(terms), 1.0, force, work)
+            results.append((force, energies))
+        np.testing.assert_array_equal(results[0][0], results[1][0])
+        assert results[0][1] == results[1][1]
+        assert np.isfinite(results[0][0]).all()
+
+
 @pytest.mark.parametrize("compute", [potentials.forces, potentials.serial_forces])
 def test_a_workspace_longer_than_the_pair_list_gives_the_same_forces(large_scene, compute):
     """Each chunk of pairs takes its scratch blocks by the pair list's length, not the
@@ -172,9 +193,12 @@ def test_a_workspace_longer_than_the_pair_list_gives_the_same_forces(large_scene
 
 
 @pytest.mark.parametrize("compute", [potentials.forces, potentials.serial_forces])
-def test_a_workspace_shorter_than_the_pair_list_is_refused(large_scene, compute):
-    with pytest.raises(ValueError, match="pair workspace is shorter than the pair list"):
-        _forces(large_scene, (1.0, 0.5, 0.3), compute, spare=-1)
+@pytest.mark.parametrize("spare", [{"spare": -1}, {"spare_particles": 1},
+                                   {"spare_particles": -1}])
+def test_a_workspace_that_does_not_fit_is_refused(large_scene, compute, spare):
+    """Scratch for fewer pairs than the list, or for another number of particles."""
+    with pytest.raises(ValueError, match="pair workspace does not fit the pair list"):
+        _forces(large_scene, (1.0, 0.5, 0.3), compute, **spare)
 
 
 @pytest.mark.parametrize("terms", list(COEFFS))

@@ -8,6 +8,7 @@ logs steps, simulated time, energy error and an ETA.
 
 import time
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
@@ -42,13 +43,20 @@ class DensityPotential:
         pos = np.ascontiguousarray(positions, dtype=np.float64)
         box = np.asarray(box, dtype=np.float64)
         neighbours.check_box(box, self.h)
-        ii, jj = neighbours.pair_list(pos, box, self.h)
         force = np.empty_like(pos)
-        energies = potentials.forces(pos, box, np.asarray(masses, dtype=np.float64), ii, jj,
-                                     kernels.kernel(self.kernel).id, float(self.h),
-                                     self.coefficients.array(), float(self.rho0), force,
-                                     potentials.pair_workspace(ii.size))
+        energies = potentials.fresh_forces(pos, box, np.asarray(masses, dtype=np.float64),
+                                           self._kernel_id, float(self.h), self._coefficients,
+                                           float(self.rho0), force)
         return dict(zip(potentials.TERMS, energies, strict=True)), force
+
+    @cached_property
+    def _kernel_id(self):
+        return kernels.kernel(self.kernel).id
+
+    @cached_property
+    def _coefficients(self):
+        """(a_ρ, a_∇, a_c) as the array of the numba code, made once (numba only reads it)."""
+        return self.coefficients.array()
 
 
 def site_density(positions, box, masses, kernel, h):
@@ -117,7 +125,7 @@ def simulate(system, potential, integrator, dt, steps, stride, *, skin=None, blo
     ref = pos.copy()
     force = np.empty_like(pos)
     energies = potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force,
-                                 potentials.pair_workspace(ii.size))
+                                 potentials.pair_workspace(ii.size, len(pos)))
     kinetic = 0.5 * float(np.sum(masses[:, None] * vel**2))
     e_start = kinetic + sum(energies)
 

@@ -143,7 +143,7 @@ def advance(pos, vel, force, masses, box, kid, h, coeffs, rho0, integrator, dt, 
     kinetic = 0.0
     rebuilds = 0
     limit = blowup * max(abs(e_start), e_floor)
-    scratch = potentials.pair_workspace(ii.size)  # scratch of potentials.forces
+    scratch = potentials.pair_workspace(ii.size, masses.size)  # scratch of potentials.forces
     work = np.empty((5, pos.shape[0], 2))  # scratch of the RK4 stages
     decay = np.exp(-friction * dt)
     for step in range(nsteps):
@@ -151,7 +151,7 @@ def advance(pos, vel, force, masses, box, kid, h, coeffs, rho0, integrator, dt, 
             ii, jj = pair_list(pos, box, h + skin)
             ref[:] = pos
             rebuilds += 1
-            scratch = potentials.pair_workspace(ii.size)
+            scratch = potentials.pair_workspace(ii.size, masses.size)
         if integrator == RK4:
             energies = _rk4_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h,
                                  coeffs, rho0, scratch, work)

@@ -39,7 +39,7 @@ import numpy as np
 from numba import njit, prange
 
 from spamcore.core import kernels
-from spamcore.core.neighbours import minimum_image
+from spamcore.core.neighbours import minimum_image, pair_list
 
 TERMS = ("rho", "grad", "curv")  # order of the coefficients and of the energies returned
 POTENTIALS = ("rho", "rho_grad", "rho_curv", "rho_grad_curv")  # the terms switched on
@@ -70,14 +70,17 @@ class Coefficients:
 
 
 @njit(cache=True)
-def pair_workspace(npairs):
-    """Scratch of `forces` for a pair list of npairs pairs (reused between calls): per pair
-    the GEO floats of `_add_pair_sums` and the pair (i, j), flat (see `_chunk_scratch`), and
-    the end of each chunk's pairs in range.  The pair indices are unsigned 32-bit: indexing
-    with them needs no test for negative indices, and they take half the bytes (together
-    10–15 % faster forces)."""
-    return np.empty(GEO * npairs), np.empty(2 * npairs, dtype=np.uint32), np.empty(
-        CHUNKS, dtype=np.int64)
+def pair_workspace(npairs, particles):
+    """Scratch of `forces` for a pair list of npairs pairs among `particles` particles
+    (reused between calls): per pair the GEO floats of `_add_pair_sums` and the pair (i, j),
+    flat (see `_chunk_scratch`); the end of each chunk's pairs in range; and per particle
+    ρ_i, ρ_i − ρ0, ∇ρ_i and (A_i, B_i) of the serial passes, which so allocate nothing (a
+    tenth of a call at 48 particles).  The pair indices are unsigned 32-bit: indexing with
+    them needs no test for negative indices, and they take half the bytes (together 10–15 %
+    faster forces)."""
+    return (np.empty(GEO * npairs), np.empty(2 * npairs, dtype=np.uint32),
+            np.empty(CHUNKS, dtype=np.int64), np.empty(particles), np.empty(particles),
+            np.empty((particles, 2)), np.empty((particles, 2)))
 
 
 @njit(cache=True)
@@ -90,12 +93,13 @@ def _chunk_scratch(work, lo, hi):
 
 
 @njit(cache=True)
-def _check_workspace(work, npairs):
+def _check_workspace(work, npairs, particles):
     """Refuse scratch made for fewer pairs than the list has (it would be written past its
-    end; numba's parallel loops do not pass exceptions on, so this runs before them)."""
-    if work[1].size < 2 * npairs:
-        raise ValueError("the pair workspace is shorter than the pair list: make it with "
-                         "pair_workspace(len(ii))")
+    end; numba's parallel loops do not pass exceptions on, so this runs before them) or for
+    another number of particles."""
+    if work[1].size < 2 * npairs or work[3].size != particles:
+        raise ValueError("the pair workspace does not fit the pair list and the particles: "
+                         "make it with pair_workspace(len(ii), len(positions))")
 
 
 @njit(cache=True)
@@ -299,12 +303,14 @@ def _chunked_pair_forces(npairs, masses, coeffs, drho, grad, curv, work, force):
 
 @njit(cache=True)
 def _serial_pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad, with_curv):
-    """`_add_pair_sums` over every pair in one pass, from ρ_i = m_i w(0); the end of the
-    pairs in range goes to work[2][0]."""
-    n = masses.size
-    rho = masses * kernels.derivatives(kid, 0.0, h)[0]
-    grad = np.zeros((n, 2))
-    curv = np.zeros((n, 2))  # A = ρ_xx − ρ_yy, B = 2 ρ_xy
+    """`_add_pair_sums` over every pair in one pass, from ρ_i = m_i w(0), into the
+    workspace's ρ_i, ∇ρ_i and (A_i, B_i); the end of the pairs in range goes to work[2][0]."""
+    rho, grad, curv = work[3], work[5], work[6]  # A = ρ_xx − ρ_yy, B = 2 ρ_xy
+    w0 = kernels.derivatives(kid, 0.0, h)[0]
+    for k in range(masses.size):
+        rho[k] = masses[k] * w0
+    grad[:] = 0.0
+    curv[:] = 0.0
     geo, pairs = _chunk_scratch(work, 0, ii.size)
     work[2][0] = _add_pair_sums(pos, box, masses, ii, jj, kid, h, geo, pairs, with_grad,
                                 with_curv, rho, grad, curv)
@@ -323,10 +329,21 @@ def _pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad, with_curv):
 
 
 @njit(cache=True)
+def _sum_of_squares(values):
+    """Σ v² over the elements in memory order, added one by one as numba's np.sum adds
+    (the same bits), without the array of squares."""
+    flat = values.reshape(values.size)
+    total = 0.0
+    for k in range(flat.size):
+        total += flat[k] * flat[k]
+    return total
+
+
+@njit(cache=True)
 def _energies(coeffs, drho, grad, curv):
     """(Φ_ρ, Φ_∇ρ, Φ_∇∇ρ) from ρ_i − ρ0, ∇ρ_i and (A_i, B_i)."""
-    return (0.5 * coeffs[0] * np.sum(drho * drho), 0.5 * coeffs[1] * np.sum(grad * grad),
-            0.5 * coeffs[2] * np.sum(curv * curv))
+    return (0.5 * coeffs[0] * _sum_of_squares(drho), 0.5 * coeffs[1] * _sum_of_squares(grad),
+            0.5 * coeffs[2] * _sum_of_squares(curv))
 
 
 @njit(cache=True)
@@ -334,7 +351,7 @@ def forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, work):
     """Write −∂Φ/∂r_i into `force` (N, 2); return the energies (Φ_ρ, Φ_∇ρ, Φ_∇∇ρ).
 
     coeffs = (a_ρ, a_∇, a_c); work: scratch for at least len(ii) pairs, see
-    `pair_workspace` (a shorter one is refused).
+    `pair_workspace` (one that does not fit is refused).
     An exactly coincident pair (r = 0, which a minimiser can reach by symmetry when surface
     particles pair up) adds its density but no force: w′(0) = 0 makes its Φ_ρ force vanish,
     its Φ_∇∇ρ force has no limit there, and its Φ_∇ρ force a_∇ w″(0)(m_j∇ρ_i − m_i∇ρ_j) is
@@ -344,7 +361,7 @@ def forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, work):
     """
     if ii.size < PARALLEL_PAIRS:
         return serial_forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, work)
-    _check_workspace(work, ii.size)
+    _check_workspace(work, ii.size, masses.size)
     rho, grad, curv = _chunked_pair_sums(pos, box, masses, ii, jj, kid, h, work,
                                          coeffs[1] != 0.0, coeffs[2] != 0.0)
     drho = rho - rho0
@@ -356,10 +373,12 @@ def forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, work):
 def serial_forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, work):
     """`forces` in one pass of each kind over all pairs, whatever their number: the
     reference of the parallel passes."""
-    _check_workspace(work, ii.size)
+    _check_workspace(work, ii.size, masses.size)
     rho, grad, curv = _serial_pair_sums(pos, box, masses, ii, jj, kid, h, work,
                                         coeffs[1] != 0.0, coeffs[2] != 0.0)
-    drho = rho - rho0
+    drho = work[4]
+    for k in range(rho.size):
+        drho[k] = rho[k] - rho0
     force[:] = 0.0
     geo, pairs = _chunk_scratch(work, 0, ii.size)
     _add_pair_forces(masses, coeffs, drho, grad, curv, geo, pairs, work[2][0], force)
@@ -367,7 +386,16 @@ def serial_forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, work):
 
 
 @njit(cache=True)
+def fresh_forces(pos, box, masses, kid, h, coeffs, rho0, force):
+    """`forces` over a pair list of cutoff h built for these positions (one call from
+    Python: a relaxation's evaluation)."""
+    ii, jj = pair_list(pos, box, h)
+    return forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force,
+                  pair_workspace(ii.size, masses.size))
+
+
+@njit(cache=True)
 def density(pos, box, masses, ii, jj, kid, h):
     """Site densities ρ_i = Σ_j m_j w(r_ij), self term included."""
-    return _pair_sums(pos, box, masses, ii, jj, kid, h, pair_workspace(ii.size), False,
-                      False)[0]
+    return _pair_sums(pos, box, masses, ii, jj, kid, h, pair_workspace(ii.size, masses.size),
+                      False, False)[0].copy()

@@ -31,8 +31,9 @@ def force_cost(lattice, cells, kernel, h, coefficients, min_seconds=0.5):
     rho0 = dynamics.stress_free_rho0(start, kernel, h)
     ii, jj = neighbours.pair_list(start.positions, start.box, float(h))
     force = np.empty_like(start.positions)
+    work = potentials.pair_workspace(ii.size, len(start.masses))
     args = (start.positions, start.box, start.masses, ii, jj, kernels.kernel(kernel).id,
-            float(h), coefficients.array(), rho0, force, potentials.pair_workspace(ii.size))
+            float(h), coefficients.array(), rho0, force, work)
     return 1e6 * timing.best_time(lambda: potentials.forces(*args), min_seconds) / len(start.masses)
 
 
