@@ -164,6 +164,14 @@ def _pair_geometry(kid, h, geo, start, end, every_row):
         _geometry_by_kernel(kid, h, geo, start, end, False)
 
 
+@njit(inline="always")
+def _coincident(ex):
+    """Whether a pair of the scratch is coincident, from its e_x = x/r alone: 1/r = ∞ makes
+    e_x NaN or ±∞, and 1/r finite keeps |e_x| ≤ 1, so e_x − e_x ≠ 0 exactly when 1/r = ∞
+    (a pass need not read the row of 1/r for this)."""
+    return ex - ex != 0.0
+
+
 @njit(cache=True)
 def _add_window_sums(masses, geo, pairs, start, end, with_grad, with_curv, rho, grad, curv):
     """Add the pairs start:end of the scratch (pairs, rows of `_geometry_rows`) to ρ_i and
@@ -175,9 +183,9 @@ def _add_window_sums(masses, geo, pairs, start, end, with_grad, with_curv, rho, 
         w = geo[2, q]
         rho[i] += mj * w
         rho[j] += mi * w
-        if geo[4, q] == np.inf:  # coincident: density only, no force
-            continue
         ex, ey = geo[0, q], geo[1, q]
+        if _coincident(ex):  # density only, no force
+            continue
         if with_grad:
             w1 = geo[3, q]
             gx, gy = w1 * ex, w1 * ey
@@ -223,12 +231,11 @@ def _add_pair_forces(masses, coeffs, drho, grad, curv, geo, pairs, end, force):
     in range; a coincident one adds none) to `force` (see `forces`)."""
     a_rho, a_grad, a_curv = coeffs[0], coeffs[1], coeffs[2]
     for p in range(np.uint64(end)):
-        ir = geo[4, p]
-        if ir == np.inf:
+        ex, ey = geo[0, p], geo[1, p]
+        if _coincident(ex):
             continue
         i, j = pairs[0, p], pairs[1, p]
         w1 = geo[3, p]
-        ex, ey = geo[0, p], geo[1, p]
         mi, mj = masses[i], masses[j]
         c = a_rho * (drho[i] * mj + drho[j] * mi) * w1
         fx, fy = c * ex, c * ey
@@ -245,7 +252,7 @@ def _add_pair_forces(masses, coeffs, drho, grad, curv, geo, pairs, end, force):
             pa = mj * curv[i, 0] + mi * curv[j, 0]
             qb = mj * curv[i, 1] + mi * curv[j, 1]
             radial = a_curv * ds * (pa * c2 + qb * s2)
-            tangential = a_curv * 2.0 * s * ir * (qb * c2 - pa * s2)
+            tangential = a_curv * 2.0 * s * geo[4, p] * (qb * c2 - pa * s2)
             fx += radial * ex - tangential * ey
             fy += radial * ey + tangential * ex
         force[i, 0] -= fx
