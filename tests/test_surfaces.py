@@ -83,13 +83,15 @@ def test_friction_damps_velocities_exactly():
         dynamics.simulate(start, potential, "rk4", 0.05, 200, 100, friction=-1.0)
 
 
-def test_coincident_particles_add_density_and_no_force():
+@pytest.mark.parametrize("coefficients", [Coefficients(1.0), Coefficients(1.0, 0.7),
+                                          Coefficients(1.0, 0.7, 0.4)])
+def test_coincident_particles_add_density_and_no_force(coefficients):
     pos = np.array([[2.0, 2.0], [2.0, 2.0], [3.0, 2.5]])
     box = np.array([8.0, 8.0])
     rho = dynamics.site_density(pos, box, np.ones(3), "lucy", 3.0)
     w = kernels.weight("lucy", np.array([0.0, np.hypot(1.0, 0.5)]), 3.0)
     assert rho[0] == pytest.approx(2 * w[0] + w[1], rel=1e-14)
-    energies, force = dynamics.DensityPotential("lucy", 3.0, Coefficients(1.0), 1.0
+    energies, force = dynamics.DensityPotential("lucy", 3.0, coefficients, 1.0
                                                 ).energy_and_forces(pos, box, np.ones(3))
     assert np.isfinite(force).all() and np.isfinite(list(energies.values())).all()
     np.testing.assert_allclose(force[0], force[1], rtol=1e-14)  # the same place, the same push
