@@ -1,5 +1,9 @@
 """Integrators and runs: convergence orders, conservation, rest, blow-up, determinism."""
 
+import os
+import subprocess
+import sys
+
 import numpy as np
 import pytest
 
@@ -173,3 +177,32 @@ def test_a_long_run_logs_by_time_as_well_as_by_tenths(monkeypatch):
     scenes.run("s", typed_scene(steps=400, stride=100), [1.0],
                log=lambda done, frames: lines.append(done))
     assert lines == list(range(25, 401, 25))  # callbacks every 25 steps: each one, by time
+
+
+FORCES_CALL = """
+import numpy as np
+from spamcore.core import neighbours, potentials, system
+s = system.perturbed_lattice("hexagonal", (4, 3), 0.02, 1, 1.0)
+ii, jj = neighbours.pair_list(s.positions, s.box, 3.3)
+potentials.forces(s.positions, s.box, s.masses, ii, jj, 0, 3.0, np.array([1.0, 1.0, 1.0]),
+                  1.0, np.empty_like(s.positions), potentials.pair_workspace(ii.size, 48))
+"""
+EVALUATION_CALL = """
+from spamcore.core import dynamics, system
+from spamcore.core.potentials import Coefficients
+s = system.perturbed_lattice("hexagonal", (4, 3), 0.02, 1, 1.0)
+pot = dynamics.DensityPotential("lucy", 3.0, Coefficients(1.0, 1.0, 1.0), 1.0)
+pot.energy_and_forces(s.positions, s.box, s.masses)
+dynamics.site_density(s.positions, s.box, s.masses, "lucy", 3.0)
+"""
+
+
+def test_evaluations_from_python_survive_a_cache_filled_by_other_processes(tmp_path):
+    """A job compiles the forces, the next one an evaluation from Python against the cached
+    forces, the one after loads that evaluation from the cache: numba segfaults there if a
+    cached function that calls the parallel passes was compiled so (numba issue 8578)."""
+    env = {**os.environ, "SPAMCORE_NUMBA_CACHE": str(tmp_path)}
+    for code in (FORCES_CALL, EVALUATION_CALL, EVALUATION_CALL):
+        done = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True,
+                              text=True, timeout=600)
+        assert done.returncode == 0, done.stderr[-2000:]

@@ -39,7 +39,8 @@ class DensityPotential:
     rho0: float = 1.0
 
     def energy_and_forces(self, positions, box, masses):
-        """({term: energy}, forces (N, 2)) at the given positions (pair list built afresh)."""
+        """({term: energy}, forces (N, 2)) at the given positions (pair list built afresh;
+        the serial passes, see `potentials.fresh_forces`)."""
         pos = np.ascontiguousarray(positions, dtype=np.float64)
         box = np.asarray(box, dtype=np.float64)
         neighbours.check_box(box, self.h)

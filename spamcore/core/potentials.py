@@ -394,11 +394,13 @@ def serial_forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, work):
 
 @njit(cache=True)
 def fresh_forces(pos, box, masses, kid, h, coeffs, rho0, force):
-    """`forces` over a pair list of cutoff h built for these positions (one call from
-    Python: a relaxation's evaluation)."""
+    """`serial_forces` over a pair list of cutoff h built for these positions: one call
+    from Python (a relaxation's evaluation).  Serial, not `forces`: a cached function that
+    calls a parallel one segfaults when loaded from the cache after it was compiled against
+    the parallel one loaded from the cache (numba issue 8578; a test runs that sequence)."""
     ii, jj = pair_list(pos, box, h)
-    return forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force,
-                  pair_workspace(ii.size, masses.size))
+    return serial_forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force,
+                         pair_workspace(ii.size, masses.size))
 
 
 @njit(cache=True)
