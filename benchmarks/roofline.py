@@ -40,18 +40,18 @@ PASSES = {
     # (vectorised) |x|², √, q and 1 − q, Lucy's w and w′ (9), 1/r, e; x in, the five rows
     # of Φ_ρ out (e, w, w′, 1/r)
     "geometry": ("in range", 18, 16 + 40),
-    # ρ_i and ρ_j; i, j, w and 1/r (the test for r = 0) in, both masses, ρ_i and ρ_j read
+    # ρ_i and ρ_j; i, j, w and e_x (the test for r = 0) in, both masses, ρ_i and ρ_j read
     # and written
     "sums": ("in range", 4, 8 + 16 + 16 + 32),
-    # c = a_ρ(δρ_i m_j + δρ_j m_i) w′, c e, F_i and F_j; 1/r, i, j, w′, e, masses and δρ
-    # in, F_i and F_j read and written
-    "forces": ("in range", 11, 8 + 8 + 24 + 16 + 16 + 64),
+    # the test e_x − e_x ≠ 0, c = a_ρ(δρ_i m_j + δρ_j m_i) w′, c e, F_i and F_j; i, j, w′,
+    # e, masses and δρ in, F_i and F_j read and written
+    "forces": ("in range", 12, 8 + 24 + 16 + 16 + 64),
 }
 # what must come from beyond L2 per pair once the pair list and scratch no longer fit it:
 # for every listed pair the pair list (i, j); for every pair in range the five rows and
 # (i, j) the sums pass leaves in the scratch (a window of pairs is selected, computed and
-# summed while in L1), and the four rows and (i, j) the force pass reads back
-STREAMED = {"listed": 16, "in range": 40 + 8 + 32 + 8}
+# summed while in L1), and the three rows and (i, j) the force pass reads back
+STREAMED = {"listed": 16, "in range": 40 + 8 + 24 + 8}
 L2 = Path("/sys/devices/system/cpu/cpu0/cache/index2/size")
 
 
