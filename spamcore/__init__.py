@@ -2,8 +2,9 @@
 
 Layers, lowest first; a module imports only from its own layer and the ones below it:
 
-* `spamcore.io`, `spamcore.provenance`, `spamcore.sources`, `spamcore.jobs` — output,
-  provenance, the package's sources, job logs;
+* `spamcore.io`, `spamcore.provenance`, `spamcore.sources`, `spamcore.jobs`,
+  `spamcore.numba_cache` — output, provenance, the package's sources, job logs, where the
+  compiled code is kept;
 * `spamcore.core` — the particle core: weight functions, lattices, neighbour search,
   potentials, integrators, runs and their diagnostics;
 * `spamcore.theory` — lattice sums, lattice dynamics and elastic theory, without simulation;
@@ -17,7 +18,10 @@ not when a function it calls from another module does: editing `core/kernels.py`
 `core/potentials.py`'s compiled forces running the old weight function.  So the cache lives
 in a folder named by a hash of every source file of the package that uses numba
 (`$SPAMCORE_NUMBA_CACHE`, default `~/.cache/spamcore/numba`, then the hash): an edit of any
-of them compiles afresh, and no compiled code outlives the source it came from.
+of them compiles afresh, and no compiled code outlives the source it came from.  Inside that
+folder a module's code is filed by its place in the package (`spamcore.numba_cache`), so every
+copy of the same sources, a checkout elsewhere or a workflow copied to a scratch folder,
+shares one compiled copy.
 """
 
 import os
@@ -39,8 +43,16 @@ def _numba_cache_dir():
     return str(Path(root) / source_hash(Path(__file__).parent))
 
 
+def _configure_numba(settings):
+    """Numba's NUMBA_<name> settings: in the environment, which numba reads when it is
+    imported (and again before a compile, if it changed), and in its config if it was
+    imported already."""
+    for name, value in settings.items():
+        os.environ[f"NUMBA_{name}"] = value
+        if "numba" in sys.modules:
+            setattr(sys.modules["numba"].config, name, value)
+
+
 NUMBA_CACHE_DIR = _numba_cache_dir()
-if "numba" in sys.modules:  # numba read its settings when it was imported
-    sys.modules["numba"].config.CACHE_DIR = NUMBA_CACHE_DIR
-else:
-    os.environ["NUMBA_CACHE_DIR"] = NUMBA_CACHE_DIR
+_configure_numba({"CACHE_DIR": NUMBA_CACHE_DIR,
+                  "CACHE_LOCATOR_CLASSES": "spamcore.numba_cache.SourceTreeLocator"})

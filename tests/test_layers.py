@@ -4,6 +4,10 @@ code inputs, read from the imports, are complete), scripts never import scripts,
 signatures stay short."""
 
 import ast
+import os
+import shutil
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -17,7 +21,7 @@ MAX_POSITIONAL = 6
 def _layer(module):
     """The layer of a dotted spamcore module name."""
     parts = module.split(".")
-    if len(parts) == 1 or parts[1] in ("io", "provenance", "sources", "jobs"):
+    if len(parts) == 1 or parts[1] in ("io", "provenance", "sources", "jobs", "numba_cache"):
         return "base"
     return parts[1]
 
@@ -119,8 +123,6 @@ def test_no_function_takes_more_than_six_positional_parameters_outside_numba_ker
 
 def test_the_numba_cache_is_keyed_by_every_module_that_uses_numba(tmp_path):
     """Editing one of them changes the key; editing a module without numba does not."""
-    import shutil
-
     from spamcore.sources import source_hash
 
     package = tmp_path / "spamcore"
@@ -132,3 +134,32 @@ def test_the_numba_cache_is_keyed_by_every_module_that_uses_numba(tmp_path):
         (package / module).write_text((package / module).read_text() + "\n# edited\n")
         assert source_hash(package) != key, module
         key = source_hash(package)
+
+
+CACHE_PROBE = """
+import numpy as np
+import spamcore
+from spamcore.core import neighbours
+assert spamcore.__file__.startswith({folder!r}), spamcore.__file__
+neighbours.pair_list(np.arange(20.0).reshape(10, 2) % 7.0, np.array([7.0, 7.0]), 2.0)
+stats = neighbours.pair_list.stats
+print(stats.cache_path, sum(stats.cache_hits.values()), sum(stats.cache_misses.values()))
+"""
+
+
+def test_copies_of_the_same_sources_share_their_compiled_code(tmp_path):
+    """A function compiled from one copy of the package is loaded, not compiled, by another
+    copy elsewhere (the workflow copied to a scratch folder, a second checkout)."""
+    env = {**os.environ, "SPAMCORE_NUMBA_CACHE": str(tmp_path / "cache")}
+    seen = []
+    for copy in ("first", "second"):
+        folder = tmp_path / copy
+        shutil.copytree(PACKAGE, folder / "spamcore", ignore=shutil.ignore_patterns("__pycache__"))
+        done = subprocess.run([sys.executable, "-c", CACHE_PROBE.format(folder=str(folder))],
+                              cwd=folder, env=env, capture_output=True, text=True, timeout=300)
+        assert done.returncode == 0, done.stderr[-2000:]
+        seen.append(done.stdout.split())
+    (path, *first), (path_again, *second) = seen
+    assert path == path_again and Path(path).name == "spamcore_core"
+    assert Path(path).parent.parent == tmp_path / "cache"
+    assert (first, second) == (["0", "1"], ["1", "0"])  # compiled once, then loaded
