@@ -25,10 +25,10 @@ shares one compiled copy.
 """
 
 import os
-import sys
 from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
 
+from spamcore import numba_cache
 from spamcore.sources import source_hash
 
 try:
@@ -43,16 +43,5 @@ def _numba_cache_dir():
     return str(Path(root) / source_hash(Path(__file__).parent))
 
 
-def _configure_numba(settings):
-    """Numba's NUMBA_<name> settings: in the environment, which numba reads when it is
-    imported (and again before a compile, if it changed), and in its config if it was
-    imported already."""
-    for name, value in settings.items():
-        os.environ[f"NUMBA_{name}"] = value
-        if "numba" in sys.modules:
-            setattr(sys.modules["numba"].config, name, value)
-
-
 NUMBA_CACHE_DIR = _numba_cache_dir()
-_configure_numba({"CACHE_DIR": NUMBA_CACHE_DIR,
-                  "CACHE_LOCATOR_CLASSES": "spamcore.numba_cache.SourceTreeLocator"})
+numba_cache.configure(NUMBA_CACHE_DIR)

@@ -6,15 +6,28 @@ checkouts (or a workflow copied to a scratch folder) of the same sources compile
 twice.  `SourceTreeLocator` names it after the folder's place inside the package
 (`spamcore_core`, `spamcore_theory`) instead; the folder above it is already named by a hash
 of the sources (`spamcore.NUMBA_CACHE_DIR`), and numba's own index still checks each file's
-contents (a sha256) before it loads anything.  `spamcore/__init__.py` selects it through
-numba's `NUMBA_CACHE_LOCATOR_CLASSES` setting; files outside the package keep numba's naming.
+contents (a sha256) before it loads anything.  `configure` selects it through numba's
+`NUMBA_CACHE_LOCATOR_CLASSES` setting; files outside the package keep numba's naming.
 """
 
+import os
 from pathlib import Path
 
+import numba
 from numba.core.caching import UserProvidedCacheLocator
 
 PACKAGE = "spamcore"
+
+
+def configure(cache_dir):
+    """Compiled code under cache_dir, filed by `SourceTreeLocator`: numba's NUMBA_CACHE_DIR and
+    NUMBA_CACHE_LOCATOR_CLASSES, set in its config and in the environment (which numba reads
+    again before a compile if it changed, and which child processes inherit)."""
+    settings = {"CACHE_DIR": str(cache_dir),
+                "CACHE_LOCATOR_CLASSES": f"{__name__}.{SourceTreeLocator.__name__}"}
+    for name, value in settings.items():
+        os.environ[f"NUMBA_{name}"] = value
+        setattr(numba.config, name, value)
 
 
 def package_subfolder(py_file):
