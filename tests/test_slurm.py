@@ -1,8 +1,16 @@
 """The study through Snakemake's SLURM executor on a real one-node SLURM cluster on localhost
 (profiles/slurm/local_cluster.sh: Debian's slurm-wlm and munge, installed by .ci/run), with
-the outputs compared to the local run's."""
+the outputs compared to the local run's.
 
+SLURM adds about 4 s to each job (a Snakemake start inside the job, the status checks), so
+the test runs a slice of the tiny study on it, not all of its 89 jobs (that took 9 minutes):
+two figures and their validation tables, 15 jobs of six rules, among them the MD rules with
+the profile's larger resources and a chain four jobs deep (scene, replicas, melting table,
+validation).  Every job of the whole study is still planned through the profile."""
+
+import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -29,14 +37,31 @@ def cluster():
     assert not SLURM_CONF.exists()
 
 
-def test_the_tiny_study_on_slurm_equals_the_local_run(cluster, tiny_run, tmp_path):
+TARGETS = ("results/figures/fig1_density.png", "results/reports/fig1_density.json",
+           "results/figures/fig4_trajectories.png", "results/reports/fig4_trajectories.json")
+
+
+def _slurm(work, *args):
+    return subprocess.run([sys.executable, "-m", "snakemake", "--profile", "profiles/slurm",
+                           *args], cwd=work, capture_output=True, text=True, timeout=900)
+
+
+def test_part_of_the_tiny_study_on_slurm_equals_the_local_run(cluster, tiny_run, tmp_path):
     work = copy_workflow(tmp_path)
     write_config(work, TINY_CONFIG)
-    result = subprocess.run([sys.executable, "-m", "snakemake", "--profile", "profiles/slurm"],
-                            cwd=work, capture_output=True, text=True, timeout=1500)
+    planned = _slurm(work, "--dry-run")
+    assert planned.returncode == 0, planned.stdout[-3000:] + planned.stderr[-3000:]
+    assert re.search(r"^total\s+(\d+)$", planned.stdout, re.M).group(1) == "90"  # 89 and all
+    result = _slurm(work, *TARGETS)
     assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
     submitted = (result.stdout + result.stderr).count("has been submitted with SLURM jobid")
-    assert submitted >= 50, submitted  # every job of the tiny study went through SLURM
-    assert assert_same_datasets(tiny_run, work) > 30
-    figures = sorted(p.name for p in (tiny_run / "results/figures").iterdir())
-    assert sorted(p.name for p in (work / "results/figures").iterdir()) == figures
+    assert submitted == 15, submitted  # every job of the slice went through SLURM
+    assert assert_same_datasets(work, tiny_run) == 11
+    for target in TARGETS:
+        assert (work / target).stat().st_size > 0, target
+        if target.endswith(".json"):
+            assert _claims(work / target) == _claims(tiny_run / target), target
+
+
+def _claims(report):
+    return json.loads(report.read_text())["claims"]
