@@ -185,7 +185,8 @@ from spamcore.core import neighbours, potentials, system
 s = system.perturbed_lattice("hexagonal", (4, 3), 0.02, 1, 1.0)
 ii, jj = neighbours.pair_list(s.positions, s.box, 3.3)
 potentials.forces(s.positions, s.box, s.masses, ii, jj, 0, 3.0, np.array([1.0, 1.0, 1.0]),
-                  1.0, np.empty_like(s.positions), potentials.pair_workspace(ii.size, 48))
+                  1.0, np.empty_like(s.positions),
+                  potentials.pair_workspace(ii.size, s.masses.size))
 """
 EVALUATION_CALL = """
 from spamcore.core import dynamics, system
