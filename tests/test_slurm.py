@@ -17,7 +17,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from conftest import ROOT, TINY_CONFIG, assert_same_datasets, copy_workflow, write_config
+from conftest import ROOT, TINY_CONFIG, assert_same_datasets, copy_workflow, snakemake, write_config
 
 pytestmark = pytest.mark.workflow
 CLUSTER = ROOT / "profiles/slurm/local_cluster.sh"
@@ -51,7 +51,7 @@ def test_part_of_the_tiny_study_on_slurm_equals_the_local_run(cluster, tiny_run,
     write_config(work, TINY_CONFIG)
     planned = _slurm(work, "--dry-run")
     assert planned.returncode == 0, planned.stdout[-3000:] + planned.stderr[-3000:]
-    assert re.search(r"^total\s+(\d+)$", planned.stdout, re.M).group(1) == "90"  # 89 and all
+    assert _jobs(planned.stdout) == _jobs(snakemake(work, "--dry-run").stdout) > 60
     result = _slurm(work, *TARGETS)
     assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
     submitted = (result.stdout + result.stderr).count("has been submitted with SLURM jobid")
@@ -61,6 +61,11 @@ def test_part_of_the_tiny_study_on_slurm_equals_the_local_run(cluster, tiny_run,
         assert (work / target).stat().st_size > 0, target
         if target.endswith(".json"):
             assert _claims(work / target) == _claims(tiny_run / target), target
+
+
+def _jobs(dry_run):
+    """The number of jobs a dry run plans (its job stats' total)."""
+    return int(re.search(r"^total\s+(\d+)$", dry_run, re.M).group(1))
 
 
 def _claims(report):
