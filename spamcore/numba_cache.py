@@ -16,7 +16,7 @@ from pathlib import Path
 import numba
 from numba.core.caching import UserProvidedCacheLocator
 
-PACKAGE = "spamcore"
+from spamcore.sources import PACKAGE
 
 
 def configure(cache_dir):
