@@ -51,7 +51,7 @@ def test_part_of_the_tiny_study_on_slurm_equals_the_local_run(cluster, tiny_run,
     write_config(work, TINY_CONFIG)
     planned = _slurm(work, "--dry-run")
     assert planned.returncode == 0, planned.stdout[-3000:] + planned.stderr[-3000:]
-    assert _jobs(planned.stdout) == _jobs(snakemake(work, "--dry-run").stdout) > 60
+    assert _job_count(planned.stdout) == _job_count(snakemake(work, "--dry-run").stdout) > 60
     result = _slurm(work, *TARGETS)
     assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
     submitted = (result.stdout + result.stderr).count("has been submitted with SLURM jobid")
@@ -63,7 +63,7 @@ def test_part_of_the_tiny_study_on_slurm_equals_the_local_run(cluster, tiny_run,
             assert _claims(work / target) == _claims(tiny_run / target), target
 
 
-def _jobs(dry_run):
+def _job_count(dry_run):
     """The number of jobs a dry run plans (its job stats' total)."""
     return int(re.search(r"^total\s+(\d+)$", dry_run, re.M).group(1))
 
