@@ -154,6 +154,11 @@ def _scheduled_after_editing(work, module):
     return {job["outputs"] for job in _jobs(out)}
 
 
+def _edit_each(work, modules):
+    """[(module, jobs scheduled after editing it)], one module after another in `work`."""
+    return [(module, _scheduled_after_editing(work, module)) for module in modules]
+
+
 def test_editing_a_module_reruns_the_jobs_that_import_it_and_their_downstream(
         dag, tiny_run, tmp_path):
     """Every spamcore module in turn (in two copies of the finished tiny run, side by side)."""
@@ -162,13 +167,13 @@ def test_editing_a_module_reruns_the_jobs_that_import_it_and_their_downstream(
         shutil.copytree(tiny_run, work, symlinks=True)
     modules = sorted(str(p.relative_to(tiny_run)) for p in (tiny_run / "spamcore").rglob("*.py"))
     assert len(modules) > 40
-    with ThreadPoolExecutor(len(works)) as pool:
-        scheduled = list(pool.map(lambda k: _scheduled_after_editing(works[k % 2], modules[k]),
-                                  range(len(modules))))
-    for module, got in zip(modules, scheduled, strict=True):
+    shares = [modules[k::len(works)] for k in range(len(works))]
+    with ThreadPoolExecutor(len(works)) as pool:  # one worker per copy: one edit at a time in it
+        by_module = dict(kv for part in pool.map(_edit_each, works, shares) for kv in part)
+    assert sorted(by_module) == modules
+    for module, got in by_module.items():
         importers = {job["outputs"] for job in dag if module in job["loads"]}
         assert got == _downstream(dag, importers), module
-    by_module = dict(zip(modules, scheduled, strict=True))
     rules = {job["outputs"]: job["rule"] for job in dag}
     # the issue's examples: dependencies the hand-written lists used to miss
     assert any(rules[o] == "stability_md" for o in by_module["spamcore/theory/lattice_dynamics.py"])
