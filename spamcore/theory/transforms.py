@@ -14,13 +14,15 @@ from scipy.special import j0
 from spamcore.core import kernels, lattices
 
 NODES = 64  # Gauss–Legendre nodes per piece and per period of J₀: exact to round-off
+GAUSS_LEGENDRE = np.polynomial.legendre.leggauss(NODES)  # nodes and weights on [−1, 1], made
+# once: an eigenvalue problem of order NODES, two thirds of a transform's time when made per call
 
 
 def quadrature_nodes(kernel, kh_max):
     """Gauss–Legendre nodes q and weights on [0, 1], split at the kernel's knots and into
     intervals shorter than one period 2π/kh_max of J₀(kh q)."""
     edges = np.unique(np.concatenate([[0.0, 1.0], kernels.kernel(kernel).knots]))
-    x, wts = np.polynomial.legendre.leggauss(NODES)
+    x, wts = GAUSS_LEGENDRE
     qs, ws = [], []
     for a, b in zip(edges[:-1], edges[1:], strict=True):
         n = max(1, int(np.ceil((b - a) * kh_max / (2 * np.pi))))
