@@ -83,3 +83,23 @@ def test_claims_follow_the_verdicts():
     allfrozen["verdict"] = ds.verdict.where(False, pressure.FROZEN)
     assert claims.dehnen_aly_claims(allfrozen)[1].passed
     assert claims.freezing_claim(allfrozen).passed
+
+
+def test_transform_claim_counts_each_unstable_point_as_the_point_by_point_reference():
+    """`dehnen_aly_claims` indexes the unstable points with numpy: the count of those with a
+    negative ŵ at an image is the one of selecting each point's row by name, whatever the
+    order of unstable_k's dimensions."""
+    from spamcore.claims import pressure as claims
+
+    ds = pressure.sweep(["lucy", "smooth"], ["square", "hexagonal"], ["rho"], [2.5, 3.0],
+                        [0.9, 0.96, 1.0], CO, zone_points=6)
+    comp = ds.sel(rho0_ratio=[0.9, 0.96])
+    unstable = comp.verdict == pressure.UNSTABLE
+    points = unstable.to_series()
+    expected = sum(claims.negative_transform_at(k, lat, comp.unstable_k.sel(
+        kernel=k, lattice=lat, potential=pot, h=h, rho0_ratio=r).values, h)[0] < 0
+        for (k, lat, pot, h, r), on in points.items() if on)
+    assert 0 < int(unstable.sum()) and 0 < expected
+    for order in (ds, ds.transpose("component", ...)):
+        measured = claims.dehnen_aly_claims(order)[0].measured
+        assert measured == f"{expected} of {int(unstable.sum())} unstable compressed points"

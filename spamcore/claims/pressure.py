@@ -59,13 +59,13 @@ def dehnen_aly_claims(ds):
     wavevector; and does a kernel with ŵ > 0 never go unstable under compression?"""
     comp = _compressed(ds)
     unstable = comp.verdict == pressure.UNSTABLE
-    explained, points = 0, 0
-    for idx in zip(*np.nonzero(unstable.values), strict=True):
-        point = comp.isel(dict(zip(unstable.dims, idx, strict=True)))
-        low, _ = negative_transform_at(str(point.kernel.values), str(point.lattice.values),
-                                       point.unstable_k.values, float(point.h))
-        explained += low < 0
-        points += 1
+    where = np.nonzero(unstable.values)  # the unstable points, by numpy (not xarray) indexing
+    at = {dim: comp[dim].values[where[axis]] for axis, dim in enumerate(unstable.dims)}
+    ks = comp.unstable_k.transpose(*unstable.dims, "component").values[where]
+    lows = [negative_transform_at(str(kernel), str(lattice), k, float(h))[0]
+            for kernel, lattice, k, h in zip(at["kernel"], at["lattice"], ks, at["h"],
+                                             strict=True)]
+    explained, points = sum(low < 0 for low in lows), len(lows)
     positive = [k for k in ds.kernel.values if kernels.kernel(str(k)).positive_definite]
     bad = {f"{k} {lat} {pot}": "unstable under compression at h = " + _ranges(
                ds.h.values, unstable.sel(kernel=k, lattice=lat, potential=pot).any(
