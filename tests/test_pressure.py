@@ -4,6 +4,7 @@ the sign of the stress term, the dataset."""
 import numpy as np
 import pytest
 
+from spamcore.claims import pressure as claims
 from spamcore.core import lattices
 from spamcore.core.potentials import Coefficients
 from spamcore.theory import lattice_dynamics, pressure
@@ -68,8 +69,6 @@ def test_sweep_dataset_records_the_unstable_wavevector():
 def test_claims_follow_the_verdicts():
     """The freezing claim passes exactly when some compression row is frozen throughout; the
     positive-transform claim lists every Wendland-class kernel that goes unstable."""
-    from spamcore.claims import pressure as claims
-
     ds = pressure.sweep(["lucy", "smooth"], ["square"], ["rho"], [2.5, 3.0],
                         [0.96, 0.98, 1.0, 1.02], CO, zone_points=6)
     frozen = (ds.verdict.sel(rho0_ratio=[0.96, 0.98]) == pressure.FROZEN).all("rho0_ratio")
@@ -89,8 +88,6 @@ def test_transform_claim_counts_each_unstable_point_as_the_point_by_point_refere
     """`dehnen_aly_claims` indexes the unstable points with numpy: the count of those with a
     negative ŵ at an image is the one of selecting each point's row by name, whatever the
     order of unstable_k's dimensions."""
-    from spamcore.claims import pressure as claims
-
     ds = pressure.sweep(["lucy", "smooth"], ["square", "hexagonal"], ["rho"], [2.5, 3.0],
                         [0.9, 0.96, 1.0], CO, zone_points=6)
     comp = ds.sel(rho0_ratio=[0.9, 0.96])
