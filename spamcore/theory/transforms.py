@@ -14,8 +14,9 @@ from scipy.special import j0
 from spamcore.core import kernels, lattices
 
 NODES = 64  # Gauss–Legendre nodes per piece and per period of J₀: exact to round-off
-GAUSS_LEGENDRE = np.polynomial.legendre.leggauss(NODES)  # nodes and weights on [−1, 1], made
-# once: an eigenvalue problem of order NODES, two thirds of a transform's time when made per call
+# nodes and weights on [−1, 1], made once: an eigenvalue problem of order NODES, two thirds
+# of a transform's time when made per call
+GAUSS_LEGENDRE = np.polynomial.legendre.leggauss(NODES)
 
 
 def quadrature_nodes(kernel, kh_max):
