@@ -93,11 +93,25 @@ def test_perfect_lattice_has_no_force(lattice):
     assert max(energies.values()) < 1e-28
 
 
+@pytest.mark.parametrize("terms", list(COEFFS))
+def test_a_minimisers_objective_is_the_energy_and_minus_the_forces_bit_for_bit(terms):
+    """`objective` (one call per evaluation) returns what a minimiser made from
+    `energy_and_forces` got: the terms' energies added in order, and −F flat."""
+    s = _system("triangular", 2.7, rms=0.2)
+    pot = dynamics.DensityPotential("smooth", 2.7, COEFFS[terms], rho0=1.0)
+    energies, force = pot.energy_and_forces(s.positions, s.box, s.masses)
+    energy, gradient = pot.objective(s.box, s.masses)(s.positions.ravel())
+    assert energy == sum(energies.values())
+    np.testing.assert_array_equal(gradient, -force.ravel())
+
+
 def test_box_shorter_than_2h_is_refused():
     s = system.perturbed_lattice("hexagonal", (3, 3), 0.02, 1)
     pot = dynamics.DensityPotential("lucy", 3.0)
     with pytest.raises(ValueError, match="shorter than 2h"):
         pot.energy_and_forces(s.positions, s.box, s.masses)
+    with pytest.raises(ValueError, match="shorter than 2h"):
+        pot.objective(s.box, s.masses)
     with pytest.raises(ValueError, match="shorter than 2h"):
         dynamics.simulate(s, pot, "rk4", 0.05, 10, 10)
 

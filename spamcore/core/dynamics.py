@@ -50,6 +50,16 @@ class DensityPotential:
                                            float(self.rho0), force)
         return dict(zip(potentials.TERMS, energies, strict=True)), force
 
+    def objective(self, box, masses):
+        """f(x) → (Φ, ∂Φ/∂x) at flat positions x (2N,) in a fixed box, the terms' energies
+        added in order: a minimiser's objective (`potentials.fresh_energy_and_gradient`),
+        its box checked once rather than at every evaluation."""
+        box = np.asarray(box, dtype=np.float64)
+        neighbours.check_box(box, self.h)
+        args = (box, np.asarray(masses, dtype=np.float64), self._kernel_id, float(self.h),
+                self._coefficients, float(self.rho0))
+        return lambda x: potentials.fresh_energy_and_gradient(x, *args)
+
     @cached_property
     def _kernel_id(self):
         return kernels.kernel(self.kernel).id

@@ -404,6 +404,17 @@ def fresh_forces(pos, box, masses, kid, h, coeffs, rho0, force):
 
 
 @njit(cache=True)
+def fresh_energy_and_gradient(x, box, masses, kid, h, coeffs, rho0):
+    """(Φ, ∂Φ/∂x) at the flat positions x = (x_1, y_1, x_2, …): the sum of the energies of
+    `fresh_forces`, added in their order, and minus its forces, flat — a minimiser's
+    objective in one call from Python."""
+    n = masses.size
+    force = np.empty((n, 2))
+    energies = fresh_forces(x.reshape((n, 2)), box, masses, kid, h, coeffs, rho0, force)
+    return energies[0] + energies[1] + energies[2], -force.reshape(2 * n)
+
+
+@njit(cache=True)
 def density(pos, box, masses, ii, jj, kid, h):
     """Site densities ρ_i = Σ_j m_j w(r_ij), self term included."""
     return _pair_sums(pos, box, masses, ii, jj, kid, h, pair_workspace(ii.size, masses.size),

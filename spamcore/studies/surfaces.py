@@ -84,12 +84,7 @@ def energy_per_particle(lattice, potential, mass=1.0):
 def relax(positions, box, masses, potential, ftol=1e-9, max_iterations=20000):
     """(relaxed positions, energy, largest force component) by L-BFGS-B on Φ and −F."""
     shape = positions.shape
-
-    def fun(x):
-        energies, force = potential.energy_and_forces(x.reshape(shape), box, masses)
-        return sum(energies.values()), -force.ravel()
-
-    x = lbfgsb(fun, positions.ravel(), ftol, max_iterations)
+    x = lbfgsb(potential.objective(box, masses), positions.ravel(), ftol, max_iterations)
     # evaluated afresh: after a failed line search the last f may belong to a rejected trial
     energies, force = potential.energy_and_forces(x.reshape(shape), box, masses)
     return x.reshape(shape), sum(energies.values()), float(np.abs(force).max())
@@ -104,7 +99,8 @@ def lbfgsb(fun, x0, gtol, max_iterations, *, maxcor=30, maxls=20, max_evaluation
     {"gtol": gtol, "ftol": 0.0, "maxiter": max_iterations, "maxcor": maxcor, "maxls": maxls,
     "maxfun": max_evaluations})` calling its `setulb` directly: the same calls with the same
     numbers, so the same x bit for bit (a test compares them), without the wrapper that
-    caches and counts each evaluation — 15 % of a slab's relaxation time.
+    caches and counts each evaluation — 15 % of a slab's relaxation time.  fun must leave
+    its argument as it is (the last x evaluated is kept to compare with the next).
     """
     n, m = x0.size, maxcor
     x = np.array(x0, dtype=np.float64)
@@ -122,10 +118,10 @@ def lbfgsb(fun, x0, gtol, max_iterations, *, maxcor=30, maxls=20, max_evaluation
         setulb(m, x, lower, upper, bounded, f_now, g_now, 0.0, gtol, wa, iwa, task, lsave,
                isave, dsave, maxls, ln_task)
         if task[0] == 3:  # f and ∇f at x wanted
-            if not np.array_equal(x, evaluated):
-                f, g = fun(x.copy())
-                evaluations += 1
+            if not (x[0] == evaluated[0] and np.array_equal(x, evaluated)):  # cheap test first
                 evaluated = x.copy()
+                f, g = fun(evaluated)
+                evaluations += 1
             f_now, g_now = f, np.array(g, dtype=np.float64)  # a copy, as scipy's
         elif task[0] == 1:  # a new iteration
             iterations += 1
