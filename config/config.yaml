@@ -83,6 +83,12 @@ melting:
     scenes: [fig4, fig5, fig5_long]
     seeds: [1, 2, 3, 4, 5]
     cells: [[4, 3], [8, 6]]       # the smallest box > 2h, and one twice as wide and tall
+  # The long runs stop once melted at every reported threshold: their verdict is decided
+  # (a melted run stays melted; past that point it is a fluid), and the curvature claims read
+  # only the melting time and the energy error up to it.  A run that does not melt runs its
+  # full length (fig8_hexagonal).  fig4 and fig5 run their 40,000 steps, as the paper's figures.
+  stop_when_melted: [fig5_long, fig8_square, fig8_square_nocurv, fig8_triangular,
+                     fig8_triangular_nocurv, fig8_hexagonal, fig8_hexagonal_nocurv]
 
 # Lattice dynamics and elastic theory (Section IV): no simulation needed.
 lattice_dynamics:

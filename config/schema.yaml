@@ -61,6 +61,12 @@ properties:
         type: array
         items: {type: number, exclusiveMinimum: 0}
         default: [0.1, 0.5, 1.0]
+      stop_when_melted:
+        description: scenes whose own run stops once it has melted at every threshold
+        type: array
+        items: {type: string}
+        uniqueItems: true
+        default: []
       replicas:
         type: object
         additionalProperties: false

@@ -111,11 +111,13 @@ class Replicas:
 
 @dataclass(frozen=True, kw_only=True)
 class Melting:
-    """The melting criterion δb ≥ threshold b and the thresholds the tables report."""
+    """The melting criterion δb ≥ threshold b, the thresholds the tables report, and the
+    scenes whose own runs stop once melted (their verdict is then decided)."""
 
     threshold: float
     report_thresholds: tuple[float, ...]
     replicas: Replicas
+    stop_when_melted: tuple[str, ...] = ()
 
     @property
     def thresholds(self):
@@ -580,9 +582,12 @@ def check_cells(key, cells):
 
 
 def check_replicas(study):
-    """The replicas' scenes exist, and each of their boxes exceeds 2h."""
+    """The replicas' scenes exist, and each of their boxes exceeds 2h; so do the scenes
+    that stop once melted."""
     replicas = study.melting.replicas
     check_scene_names("melting.replicas.scenes", replicas.scenes, study.scenes)
+    check_scene_names("melting.stop_when_melted", study.melting.stop_when_melted,
+                      study.scenes)
     for name in replicas.scenes:
         for cells in replicas.cells:
             check_box("melting.replicas.cells", study.scenes[name].lattice, cells,

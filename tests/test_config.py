@@ -56,6 +56,7 @@ def test_sections_left_out_are_none_and_defaults_are_filled():
     assert study.energy_conservation is None and study.free_surfaces is None
     assert study.lattice_sums.h.count == 301 and study.lattice_dynamics.kernel == "lucy"
     assert study.melting.replicas.scenes == ("fig4", "fig5", "fig5_long")
+    assert study.melting.stop_when_melted == ()  # every scene runs its full length
     assert raw == {"scenes": scenes}  # the input is not changed
 
 
@@ -93,6 +94,8 @@ BAD_CONFIGS = {
                                     "melting.replicas.scenes"),
     "replica box shorter than 2h": (("melting", "replicas", "cells"), [[2, 2]],
                                     "melting.replicas.cells"),
+    "an unknown scene stops when melted": (("melting", "stop_when_melted"), ["fig9"],
+                                           "melting.stop_when_melted"),
     "dt not dividing the frame time": (("accuracy_vs_cost", "dts"), [0.3, 0.1],
                                        "accuracy_vs_cost.dts"),
     "accuracy sweep of an unknown scene": (("accuracy_vs_cost", "scenes"), ["fig6"],

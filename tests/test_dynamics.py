@@ -179,6 +179,26 @@ def test_a_long_run_logs_by_time_as_well_as_by_tenths(monkeypatch):
     assert lines == list(range(25, 401, 25))  # callbacks every 25 steps: each one, by time
 
 
+def test_a_run_stopped_once_melted_is_the_full_runs_start_bit_for_bit():
+    """stop_threshold (a replica, a scene of melting.stop_when_melted) ends the run at the
+    first progress call after its frame reaches the largest threshold: the frames up to
+    there and every melting time are the full run's, bit for bit."""
+    from conftest import typed_scene
+
+    from spamcore.studies import scenes
+
+    scene = typed_scene(steps=4000, stride=50, displacement_rms=0.2)
+    full = scenes.run("s", scene, [0.5, 1.0])
+    stopped = scenes.run("s", scene, [0.5, 1.0], stop_threshold=1.0)
+    assert np.isfinite(full.melting_time).all() and full.melting_time[1] < 0.5 * scene.duration
+    np.testing.assert_array_equal(stopped.melting_time, full.melting_time)
+    frames = stopped.sizes["time"]
+    assert stopped.time[-1] <= full.melting_time[1] + scene.stride * scene.dt < full.time[-1]
+    np.testing.assert_array_equal(stopped.position, full.position[:frames])
+    np.testing.assert_array_equal(stopped.energy_error, full.energy_error[:frames])
+    assert stopped.attrs["steps_done"] == round(float(stopped.time[-1]) / scene.dt)
+
+
 FORCES_CALL = """
 import numpy as np
 from spamcore.core import neighbours, potentials, system

@@ -97,14 +97,16 @@ def _lattice_sum_figures():
             for name, caption in LATTICE_SUM_CAPTIONS.items()]
 
 
-def _scene_caption(name, scene, threshold):
+def _scene_caption(name, scene, threshold, stop):
+    """stop: the δb/b at which the run stops once melted (None: it runs its full length)."""
     c = scene.coefficients
+    length = "over " if stop is None else f"until it melts (δb ≥ {stop:g} b), at most "
     terms = f"a_ρ = {c.rho:g}, a_∇ = {c.grad:g}" + (f", a_c = {c.curv:g}" if c.curv else "")
     return (f"**{name}.** Particle trajectories of the perturbed {scene.lattice} lattice "
             f"({scene.cells[0]} × {scene.cells[1]} rectangular cells, "
             f"{_kernel_words(scene.kernel)}, h = {scene.h:g}, {terms}; as the paper's Figs 4 "
             f"and 5: initial displacements random, zero sum, rms {scene.displacement_rms:g}), "
-            f"over {scene.steps} {scene.integrator} steps of dt = {scene.dt:g}, with the "
+            f"{length}{scene.steps} {scene.integrator} steps of dt = {scene.dt:g}, with the "
             "melting measure (rms change of the nearest-neighbour bond vectors over the bond "
             f"length b; dashed: the melting criterion {threshold:g} b) and the relative "
             "total-energy error against time.")
@@ -121,7 +123,8 @@ def _scene_figures(study):
                    claims=f"md:{name}_trajectories"
                    if with_claims and name in PAPER_SCENES else None,
                    evidence=evidence, settings={"threshold": threshold},
-                   caption=_scene_caption(name, scene, threshold))
+                   caption=_scene_caption(name, scene, threshold, max(study.melting.thresholds)
+                                          if name in study.melting.stop_when_melted else None))
             for name, scene in study.scenes.items()]
 
 

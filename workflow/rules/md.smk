@@ -22,6 +22,7 @@ rule md_scene:
             "scene": STUDY.scenes[w.scene],
             "thresholds": STUDY.melting.thresholds,
             "replica": False,
+            "stop_when_melted": w.scene in STUDY.melting.stop_when_melted,
         },
     script:
         "../scripts/md_scene.py"
@@ -50,6 +51,7 @@ rule md_replica:
             "scene": replica_scene(w),
             "thresholds": STUDY.melting.thresholds,
             "replica": True,
+            "stop_when_melted": True,
         },
     script:
         "../scripts/md_scene.py"

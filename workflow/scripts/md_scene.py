@@ -1,8 +1,9 @@
 """Run one MD scene (or a replica of it) and write its Dataset.
 
-A replica keeps no positions and stops once the melting measure passes the largest reported
-threshold: it exists only for the melting-time table.  A run that blows up writes nothing and
-fails with the scene, the step and the cause.
+A replica keeps no positions: it exists only for the melting-time table.  A replica, and a
+scene of melting.stop_when_melted, stops once the melting measure passes the largest reported
+threshold (every melting time is then known).  A run that blows up writes nothing and fails
+with the scene, the step and the cause.
 """
 
 from spamcore import jobs
@@ -15,7 +16,7 @@ name, scene, thresholds = args["name"], args["scene"], args["thresholds"]
 log.info("scene %s: %s", name, scene)
 try:
     ds = scenes.run(name, scene, thresholds,
-                    stop_threshold=max(thresholds) if args["replica"] else None,
+                    stop_threshold=max(thresholds) if args["stop_when_melted"] else None,
                     keep_positions=not args["replica"],
                     log=dynamics.progress_log(log, name, scene.steps, scene.dt))
 except dynamics.BlowUp as err:
