@@ -180,6 +180,10 @@ def _curvature_figures(study):
     out = []
     if all(s in study.scenes for s in FIG8_SCENES):
         with_c = study.scenes[FIG8_SCENES[0]]
+        stopped = [s for s in FIG8_SCENES if s in study.melting.stop_when_melted]
+        which = "Each run" if len(stopped) == len(FIG8_SCENES) else ", ".join(stopped)
+        stops = (f" {which} stops once it has melted (δb ≥ {max(study.melting.thresholds):g} "
+                 "b)." if stopped else "")
         out.append(Figure(
             name="fig8_curvature_md", category=EXTENSIONS, subcategory=CURVATURE,
             data=tuple(f"md/{s}" for s in FIG8_SCENES), plot="md:fig8_curvature_md",
@@ -190,7 +194,7 @@ def _curvature_figures(study):
                     f"{with_c.dt:g}), next to the same runs without the curvature term "
                     "(dashed): the melting measure (rms change of the nearest-neighbour bond "
                     "vectors over the bond length; dotted: the melting criterion) and the "
-                    "relative total-energy error against time."))
+                    f"relative total-energy error against time.{stops}"))
     cons = study.energy_conservation
     if cons is not None:
         out.append(Figure(
