@@ -5,8 +5,9 @@ import json
 
 import numpy as np
 import pytest
+import xarray as xr
 
-from spamcore.claims import Claim, intervals, lattice_sums, order_mask
+from spamcore.claims import Claim, intervals, lattice_sums, md, order_mask
 from spamcore.report import tables
 from spamcore.theory import lattice_sums as sums
 
@@ -65,6 +66,17 @@ def test_missing_h_is_not_evaluated_rather_than_passed():
     by_id = {c.id: c for c in lattice_sums.fig1_density({"lattice_sums": ds})}
     assert by_id["order_at_h2"].passed is None
     assert by_id["order_at_h2"].status == "not evaluated"
+
+
+def test_a_scene_stopped_once_melted_says_so_in_its_claims():
+    time = np.linspace(0.0, 2.0, 41)
+    ds = xr.Dataset({"energy_error": ("time", 1e-6 * time**2)}, coords={"time": time},
+                    attrs={"steps_done": 40, "steps": 400, "integrator": "rk4", "dt": 0.05})
+    assert md.steps_run(ds) == "40 of 400 steps, stopped once melted"
+    claim = md.energy_claim("s", ds)
+    assert "(rk4, dt = 0.05, 40 of 400 steps, stopped once melted)" in claim.claim
+    assert claim.passed
+    assert md.steps_run(ds.assign_attrs(steps_done=400)) == "400 steps"
 
 
 def test_markdown_table_counts():

@@ -51,13 +51,19 @@ def _melts_within(melting, scene, threshold, *, id, claim, should_melt):
                  passed=ok)
 
 
+def steps_run(ds):
+    """The steps a scene ran, in words: 'N steps', or 'n of N steps, stopped once melted'."""
+    done, steps = int(ds.attrs["steps_done"]), int(ds.attrs["steps"])
+    return f"{steps} steps" if done == steps else f"{done} of {steps} steps, stopped once melted"
+
+
 def energy_claim(name, ds):
     """The run's largest relative energy error is at most ENERGY_TOLERANCE."""
     err = float(np.abs(ds.energy_error).max())
     growth = analysis.energy_error_growth(ds.time.values, ds.energy_error.values)
     return Claim(id=f"energy_{name}",
                  claim=f"Energy is conserved in scene {name} ({ds.attrs['integrator']}, "
-                       f"dt = {ds.attrs['dt']:g}, {ds.attrs['steps_done']} steps)",
+                       f"dt = {ds.attrs['dt']:g}, {steps_run(ds)})",
                  expected=f"|ΔE/E0| ≤ {ENERGY_TOLERANCE:g}",
                  measured={"largest": err, "growth exponent p of |ΔE| ∝ t^p": growth},
                  tolerance=f"≤ {ENERGY_TOLERANCE:g}", passed=err <= ENERGY_TOLERANCE)
@@ -163,7 +169,7 @@ def _curvature_run(lattice, with_c, without, threshold):
     errors = {name: error_until(ds, times[name]) for name, ds in runs}
     measured = {**{f"t_melt {k}": ("never" if np.isnan(v) else v) for k, v in times.items()},
                 **{f"|ΔE/E0| to verdict, {k}": v for k, v in errors.items()},
-                "steps": int(with_c.attrs["steps_done"])}
+                "run with curvature": steps_run(with_c), "run without": steps_run(without)}
     if max(errors.values()) > NO_VERDICT_ENERGY_ERROR:
         return Claim(id=id, claim=claim, expected=expected, measured=measured,
                      tolerance=tolerance, passed=None,
