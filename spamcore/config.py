@@ -124,6 +124,16 @@ class Melting:
         """Every threshold at which melting times are reported, the criterion included."""
         return tuple(sorted({*self.report_thresholds, self.threshold}))
 
+    @property
+    def stop_threshold(self):
+        """δb/b at which a run that stops once melted stops (a replica, a scene of
+        stop_when_melted): the largest threshold, so every melting time is known."""
+        return max(self.thresholds)
+
+    def scene_stop(self, name):
+        """δb/b at which the scene's own run stops, or None when it runs its full length."""
+        return self.stop_threshold if name in self.stop_when_melted else None
+
 
 Cells = dict[str, dict[str, tuple[int, int]]]  # {label: {lattice: (nx, ny)}}
 

@@ -57,7 +57,18 @@ def test_sections_left_out_are_none_and_defaults_are_filled():
     assert study.lattice_sums.h.count == 301 and study.lattice_dynamics.kernel == "lucy"
     assert study.melting.replicas.scenes == ("fig4", "fig5", "fig5_long")
     assert study.melting.stop_when_melted == ()  # every scene runs its full length
+    assert study.melting.scene_stop("fig5_long") is None and study.melting.stop_threshold == 1.0
     assert raw == {"scenes": scenes}  # the input is not changed
+
+
+def test_a_listed_scene_stops_at_the_largest_threshold():
+    scenes = {name: TINY_CONFIG["scenes"][name] for name in ("fig4", "fig5", "fig5_long")}
+    melting = {"threshold": 0.5, "report_thresholds": [0.1, 1.5],
+               "stop_when_melted": ["fig5_long"]}
+    study = _study({"scenes": copy.deepcopy(scenes), "melting": melting})
+    assert study.melting.stop_threshold == 1.5  # every reported melting time is then known
+    assert study.melting.scene_stop("fig5_long") == 1.5
+    assert study.melting.scene_stop("fig4") is None
 
 
 def test_allowed_names_come_from_the_registries():

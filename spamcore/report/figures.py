@@ -123,8 +123,8 @@ def _scene_figures(study):
                    claims=f"md:{name}_trajectories"
                    if with_claims and name in PAPER_SCENES else None,
                    evidence=evidence, settings={"threshold": threshold},
-                   caption=_scene_caption(name, scene, threshold, max(study.melting.thresholds)
-                                          if name in study.melting.stop_when_melted else None))
+                   caption=_scene_caption(name, scene, threshold,
+                                          study.melting.scene_stop(name)))
             for name, scene in study.scenes.items()]
 
 
@@ -182,8 +182,8 @@ def _curvature_figures(study):
         with_c = study.scenes[FIG8_SCENES[0]]
         stopped = [s for s in FIG8_SCENES if s in study.melting.stop_when_melted]
         which = "Each run" if len(stopped) == len(FIG8_SCENES) else ", ".join(stopped)
-        stops = (f" {which} stops once it has melted (δb ≥ {max(study.melting.thresholds):g} "
-                 "b)." if stopped else "")
+        stops = (f" {which} stops once it has melted (δb ≥ {study.melting.stop_threshold:g} b)."
+                 if stopped else "")
         out.append(Figure(
             name="fig8_curvature_md", category=EXTENSIONS, subcategory=CURVATURE,
             data=tuple(f"md/{s}" for s in FIG8_SCENES), plot="md:fig8_curvature_md",

@@ -22,7 +22,7 @@ rule md_scene:
             "scene": STUDY.scenes[w.scene],
             "thresholds": STUDY.melting.thresholds,
             "replica": False,
-            "stop_when_melted": w.scene in STUDY.melting.stop_when_melted,
+            "stop_threshold": STUDY.melting.scene_stop(w.scene),
         },
     script:
         "../scripts/md_scene.py"
@@ -51,7 +51,7 @@ rule md_replica:
             "scene": replica_scene(w),
             "thresholds": STUDY.melting.thresholds,
             "replica": True,
-            "stop_when_melted": True,
+            "stop_threshold": STUDY.melting.stop_threshold,
         },
     script:
         "../scripts/md_scene.py"

@@ -16,7 +16,7 @@ name, scene, thresholds = args["name"], args["scene"], args["thresholds"]
 log.info("scene %s: %s", name, scene)
 try:
     ds = scenes.run(name, scene, thresholds,
-                    stop_threshold=max(thresholds) if args["stop_when_melted"] else None,
+                    stop_threshold=args["stop_threshold"],
                     keep_positions=not args["replica"],
                     log=dynamics.progress_log(log, name, scene.steps, scene.dt))
 except dynamics.BlowUp as err:
