@@ -42,23 +42,24 @@ class DensityPotential:
         """({term: energy}, forces (N, 2)) at the given positions (pair list built afresh;
         the serial passes, see `potentials.fresh_forces`)."""
         pos = np.ascontiguousarray(positions, dtype=np.float64)
-        box = np.asarray(box, dtype=np.float64)
-        neighbours.check_box(box, self.h)
         force = np.empty_like(pos)
-        energies = potentials.fresh_forces(pos, box, np.asarray(masses, dtype=np.float64),
-                                           self._kernel_id, float(self.h), self._coefficients,
-                                           float(self.rho0), force)
+        energies = potentials.fresh_forces(pos, *self._numba_arguments(box, masses), force)
         return dict(zip(potentials.TERMS, energies, strict=True)), force
 
     def objective(self, box, masses):
         """f(x) → (Φ, ∂Φ/∂x) at flat positions x (2N,) in a fixed box, the terms' energies
         added in order: a minimiser's objective (`potentials.fresh_energy_and_gradient`),
         its box checked once rather than at every evaluation."""
+        args = self._numba_arguments(box, masses)
+        return lambda x: potentials.fresh_energy_and_gradient(x, *args)
+
+    def _numba_arguments(self, box, masses):
+        """(box, masses, kernel id, h, coefficients, ρ0) as the numba code takes them after
+        the positions, the box checked against 2h."""
         box = np.asarray(box, dtype=np.float64)
         neighbours.check_box(box, self.h)
-        args = (box, np.asarray(masses, dtype=np.float64), self._kernel_id, float(self.h),
+        return (box, np.asarray(masses, dtype=np.float64), self._kernel_id, float(self.h),
                 self._coefficients, float(self.rho0))
-        return lambda x: potentials.fresh_energy_and_gradient(x, *args)
 
     @cached_property
     def _kernel_id(self):
