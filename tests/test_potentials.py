@@ -247,3 +247,21 @@ def test_pairs_beyond_the_range_anywhere_in_the_list_change_no_bit(terms):
     mixed = _forces((start, mixed_i, mixed_j, 1.0), astuple(COEFFS[terms]), potentials.forces)
     np.testing.assert_array_equal(exact[0], mixed[0])
     np.testing.assert_array_equal(exact[1], mixed[1])
+
+
+@pytest.mark.parametrize("compute", [potentials.forces, potentials.serial_forces])
+def test_a_pair_list_in_any_order_and_orientation_gives_the_same_forces(large_scene, compute):
+    """The passes hold the sums and force of i in registers over a run of pairs of one i;
+    the pairs shuffled and half of them turned round (j, i), so that most runs are one
+    pair long and a particle is first in pairs all over the list, give the same forces
+    and energies to round-off."""
+    start, ii, jj, rho0 = large_scene
+    rng = np.random.default_rng(11)
+    order = rng.permutation(ii.size)
+    turn = rng.random(ii.size) < 0.5
+    mixed_i = np.where(turn, jj, ii)[order]
+    mixed_j = np.where(turn, ii, jj)[order]
+    force, energies = _forces(large_scene, (1.0, 0.5, 0.3), compute)
+    mixed, mixed_energies = _forces((start, mixed_i, mixed_j, rho0), (1.0, 0.5, 0.3), compute)
+    assert np.abs(mixed - force).max() <= 1e-12 * np.abs(force).max()
+    np.testing.assert_allclose(mixed_energies, energies, rtol=1e-12)
