@@ -27,7 +27,8 @@ rho, rho_grad, rho_curv, rho_grad_curv) names the terms switched on.
 The sums pass first copies the pairs in range (r < h) of the pair list, in order, to a
 scratch list, and the force pass reads only that list: the same pairs in the same order as
 skipping the others one by one, without a mispredicted branch per pair (10–15 % faster
-forces, bit for bit the same).  Both passes over the pairs (the sums, then the forces) run
+forces, bit for bit the same).  The scratch list keeps the pair list's runs of pairs of one
+i, so that both passes hold i's sums and force in registers over a run.  Both passes over the pairs (the sums, then the forces) run
 serially below PARALLEL_PAIRS pairs; from there on in CHUNKS fixed chunks of the pair list,
 in parallel, each chunk into its own arrays, added in chunk order — so the result depends
 on the pair list only, not on the number of threads.
@@ -72,24 +73,24 @@ class Coefficients:
 @njit(cache=True)
 def pair_workspace(npairs, particles):
     """Scratch of `forces` for a pair list of npairs pairs among `particles` particles
-    (reused between calls): per pair the GEO floats of `_add_pair_sums` and the pair (i, j),
-    flat (see `_chunk_scratch`); the end of each chunk's pairs in range; and per particle
-    ρ_i, ρ_i − ρ0, ∇ρ_i and (A_i, B_i) of the serial passes, which so allocate nothing (a
-    tenth of a call at 48 particles).  The pair indices are unsigned 32-bit: indexing with
-    them needs no test for negative indices, and they take half the bytes (together 10–15 %
-    faster forces)."""
-    return (np.empty(GEO * npairs), np.empty(2 * npairs, dtype=np.uint32),
+    (reused between calls): per pair the GEO floats of `_add_pair_sums`, and the pairs in
+    range as runs (`_select_in_range`), flat (see `_chunk_scratch`); the number of runs of
+    each chunk; and per particle ρ_i, ρ_i − ρ0, ∇ρ_i and (A_i, B_i) of the serial passes,
+    which so allocate nothing (a tenth of a call at 48 particles).  The indices are unsigned
+    32-bit: indexing with them needs no test for negative indices, and they take half the
+    bytes (together 10–15 % faster forces)."""
+    return (np.empty(GEO * npairs), np.empty(3 * npairs, dtype=np.uint32),
             np.empty(CHUNKS, dtype=np.int64), np.empty(particles), np.empty(particles),
             np.empty((particles, 2)), np.empty((particles, 2)))
 
 
 @njit(cache=True)
 def _chunk_scratch(work, lo, hi):
-    """The scratch of the pairs lo ≤ p < hi: (GEO, hi − lo) and (2, hi − lo) C-contiguous
+    """The scratch of the pairs lo ≤ p < hi: (GEO, hi − lo) and (3, hi − lo) C-contiguous
     blocks of their own, indexed from 0.  (Loops that index one shared array from a start
     lo unknown to the compiler ran 25 % slower: it must allow for negative indices.)"""
     n = hi - lo
-    return work[0][GEO * lo:GEO * hi].reshape((GEO, n)), work[1][2 * lo:2 * hi].reshape((2, n))
+    return work[0][GEO * lo:GEO * hi].reshape((GEO, n)), work[1][3 * lo:3 * hi].reshape((3, n))
 
 
 @njit(cache=True)
@@ -97,7 +98,7 @@ def _check_workspace(work, npairs, particles):
     """Refuse scratch made for fewer pairs than the list has (it would be written past its
     end; numba's parallel loops do not pass exceptions on, so this runs before them) or for
     another number of particles."""
-    if work[1].size < 2 * npairs or work[3].size != particles:
+    if work[1].size < 3 * npairs or work[3].size != particles:
         raise ValueError("the pair workspace does not fit the pair list and the particles: "
                          "make it with pair_workspace(len(ii), len(positions))")
 
@@ -115,32 +116,39 @@ def _run_end(first, q, end):
 
 
 @njit(cache=True)
-def _select_in_range(pos, box, ii, jj, h, geo, pairs, start):
-    """Copy the pairs of (ii, jj) with r < h, in order, to pairs[:, start:end] with their
-    separation x in geo[0:2, start:end]; return end.  Branch-free (the write position
-    advances by r < h): a pair list with a skin holds ~30 % of pairs out of range, in no
-    pattern a branch predictor could follow.  r_i is read once per run of pairs of one i
-    (`_run_end`; 25-40 % faster).  The positions are unsigned, so that numba indexes with
-    them without a test for negative indices."""
+def _select_in_range(pos, box, ii, jj, h, geo, pairs, start, runs):
+    """Copy the pairs of (ii, jj) with r < h, in order, to the scratch from pair `start`
+    and run `runs` on; return (end, runs) after them.  Their separations x go to
+    geo[0:2, start:end], their j to pairs[0, start:end], and each run of pairs of one i
+    (`_run_end`) with a pair in range to pairs[1:3, runs]: i and the end of its pairs.  The
+    passes then read i and hold its sums and force in registers once per run (i ≠ j, so no
+    pair of the run touches i at its other end: the same sums in the same order, bit for
+    bit), and r_i is read once per run here (25-40 % faster).  Branch-free within a run
+    (the write position advances by r < h): a pair list with a skin holds ~30 % of pairs
+    out of range, in no pattern a branch predictor could follow.  The positions are
+    unsigned, so that numba indexes with them without a test for negative indices."""
     h2 = h * h
     lx, ly = box[0], box[1]
-    end = np.uint64(start)
+    end, run = np.uint64(start), np.uint64(runs)
     p, listed = np.uint64(0), np.uint64(ii.size)
     while p < listed:
         stop = _run_end(ii, p, listed)
         i = np.uint32(ii[p])  # unsigned (see `pair_workspace`)
         xi, yi = pos[i, 0], pos[i, 1]
+        first = end
         for q in range(p, stop):
             j = np.uint32(jj[q])
             x = minimum_image(xi - pos[j, 0], lx)
             y = minimum_image(yi - pos[j, 1], ly)
             geo[0, end] = x
             geo[1, end] = y
-            pairs[0, end] = i
-            pairs[1, end] = j
+            pairs[0, end] = j
             end += np.uint64(x * x + y * y < h2)
+        pairs[1, run] = i
+        pairs[2, run] = end
+        run += np.uint64(end > first)
         p = stop
-    return end
+    return end, run
 
 
 @njit(inline="always")
@@ -192,16 +200,15 @@ def _coincident(ex):
 
 
 @njit(cache=True)
-def _add_window_sums(masses, geo, pairs, start, end, with_grad, with_curv, rho, grad, curv):
-    """Add the pairs start:end of the scratch (pairs, rows of `_geometry_rows`) to ρ_i and
-    (if with_grad) ∇ρ_i, (if with_curv) the curvatures A_i, B_i.  A coincident pair (r = 0)
-    adds its density only (see `forces`).  Over a run of pairs of one i (`_run_end`) the
-    sums of i are held in registers, added to in the same order as in memory (the same
-    bits: no pair of a run touches i at its other end, as i ≠ j), 10-25 % faster."""
+def _add_window_sums(masses, geo, pairs, start, first_run, runs, with_grad, with_curv, rho,
+                     grad, curv):
+    """Add the runs first_run:runs of the scratch (their pairs from pair `start` on, with
+    the rows of `_geometry_rows`) to ρ_i and (if with_grad) ∇ρ_i, (if with_curv) the
+    curvatures A_i, B_i, those of i held in registers over its run (10-25 % faster).  A
+    coincident pair (r = 0) adds its density only (see `forces`)."""
     q = np.uint64(start)
-    while q < end:
-        stop = _run_end(pairs[0], q, np.uint64(end))
-        i = pairs[0, q]
+    for run in range(np.uint64(first_run), np.uint64(runs)):
+        i, stop = pairs[1, run], np.uint64(pairs[2, run])
         mi = masses[i]
         rho_i, grad_ix, grad_iy, a_i, b_i = rho[i], 0.0, 0.0, 0.0, 0.0
         if with_grad:
@@ -209,7 +216,7 @@ def _add_window_sums(masses, geo, pairs, start, end, with_grad, with_curv, rho, 
         if with_curv:
             a_i, b_i = curv[i, 0], curv[i, 1]
         for p in range(q, stop):
-            j = pairs[1, p]
+            j = pairs[0, p]
             mj = masses[j]
             w = geo[2, p]
             rho_i += mj * w
@@ -243,35 +250,35 @@ def _add_window_sums(masses, geo, pairs, start, end, with_grad, with_curv, rho, 
 def _add_pair_sums(pos, box, masses, ii, jj, kid, h, geo, pairs, with_grad, with_curv,
                    rho, grad, curv):
     """Add the pairs (ii, jj) to ρ_i and (if with_grad) ∇ρ_i, (if with_curv) the
-    curvatures A_i, B_i (arrays updated in place); return the number of their pairs in
-    range.
+    curvatures A_i, B_i (arrays updated in place); return the number of runs of their
+    pairs in range that it leaves in the scratch.
 
     WINDOW listed pairs at a time, their pairs in range (`_select_in_range`) go in order
-    to pairs[:, :end] and to geo[:, :end], which `_pair_geometry` then fills with the rows
-    of `_geometry_rows` (a row per quantity, so that a pass reads only the rows its terms
-    use) while the window's rows are still in the L1 cache for the sums.
+    to the scratch, where `_pair_geometry` fills geo[:, start:end] with the rows of
+    `_geometry_rows` (a row per quantity, so that a pass reads only the rows its terms use)
+    while the window's rows are still in the L1 cache for the sums.
     """
-    end = np.uint64(0)
+    end, runs = np.uint64(0), np.uint64(0)
     for lo in range(0, ii.size, WINDOW):
         hi = min(lo + WINDOW, ii.size)
-        start = end
-        end = _select_in_range(pos, box, ii[lo:hi], jj[lo:hi], h, geo, pairs, start)
+        start, first_run = end, runs
+        end, runs = _select_in_range(pos, box, ii[lo:hi], jj[lo:hi], h, geo, pairs, start,
+                                     runs)
         _pair_geometry(kid, h, geo, start, end, with_grad or with_curv)
-        _add_window_sums(masses, geo, pairs, start, end, with_grad, with_curv, rho, grad,
-                         curv)
-    return end
+        _add_window_sums(masses, geo, pairs, start, first_run, runs, with_grad, with_curv,
+                         rho, grad, curv)
+    return runs
 
 
 @njit(cache=True)
-def _add_pair_forces(masses, coeffs, drho, grad, curv, geo, pairs, end, force):
-    """Add the forces of the `end` pairs that `_add_pair_sums` left in (geo, pairs) (pairs
-    in range; a coincident one adds none) to `force` (see `forces`); over a run of pairs of
-    one i the force on i is held in registers, as the sums are (`_add_window_sums`)."""
+def _add_pair_forces(masses, coeffs, drho, grad, curv, geo, pairs, runs, force):
+    """Add the forces of the pairs of the `runs` runs that `_add_pair_sums` left in (geo,
+    pairs) (pairs in range; a coincident one adds none) to `force` (see `forces`), the
+    force on i held in registers over its run, as the sums are."""
     a_rho, a_grad, a_curv = coeffs[0], coeffs[1], coeffs[2]
     q = np.uint64(0)
-    while q < end:
-        stop = _run_end(pairs[0], q, np.uint64(end))
-        i = pairs[0, q]
+    for run in range(np.uint64(runs)):
+        i, stop = pairs[1, run], np.uint64(pairs[2, run])
         mi, drho_i = masses[i], drho[i]
         grad_ix, grad_iy = (grad[i, 0], grad[i, 1]) if a_grad != 0.0 else (0.0, 0.0)
         a_i, b_i = (curv[i, 0], curv[i, 1]) if a_curv != 0.0 else (0.0, 0.0)
@@ -280,7 +287,7 @@ def _add_pair_forces(masses, coeffs, drho, grad, curv, geo, pairs, end, force):
             ex, ey = geo[0, p], geo[1, p]
             if _coincident(ex):
                 continue
-            j = pairs[1, p]
+            j = pairs[0, p]
             w1 = geo[3, p]
             mj = masses[j]
             c = a_rho * (drho_i * mj + drho[j] * mi) * w1
@@ -318,8 +325,8 @@ def _chunk_bounds(npairs):
 @njit(cache=True, parallel=True)
 def _chunked_pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad, with_curv):
     """`_add_pair_sums` over CHUNKS chunks of pairs in parallel, each into its own arrays,
-    added up in chunk order (the same result for any number of threads); the end of each
-    chunk's pairs in range goes to work[2][c]."""
+    added up in chunk order (the same result for any number of threads); the number of
+    runs of each chunk's pairs in range goes to work[2][c]."""
     n = masses.size
     bounds = _chunk_bounds(ii.size)
     rho = np.zeros((CHUNKS, n))
@@ -359,7 +366,7 @@ def _chunked_pair_forces(npairs, masses, coeffs, drho, grad, curv, work, force):
 @njit(cache=True)
 def _serial_pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad, with_curv):
     """`_add_pair_sums` over every pair in one pass, from ρ_i = m_i w(0), into the
-    workspace's ρ_i, ∇ρ_i and (A_i, B_i); the end of the pairs in range goes to work[2][0]."""
+    workspace's ρ_i, ∇ρ_i and (A_i, B_i); the number of runs goes to work[2][0]."""
     rho, grad, curv = work[3], work[5], work[6]  # A = ρ_xx − ρ_yy, B = 2 ρ_xy
     w0 = kernels.derivatives(kid, 0.0, h)[0]
     for k in range(masses.size):
@@ -405,8 +412,9 @@ def _energies(coeffs, drho, grad, curv):
 def forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, work):
     """Write −∂Φ/∂r_i into `force` (N, 2); return the energies (Φ_ρ, Φ_∇ρ, Φ_∇∇ρ).
 
-    coeffs = (a_ρ, a_∇, a_c); work: scratch for at least len(ii) pairs, see
-    `pair_workspace` (one that does not fit is refused).
+    coeffs = (a_ρ, a_∇, a_c); (ii, jj): pairs i ≠ j, each once, in any order (those of
+    `pair_list` are fastest: i < j, each particle's in one run); work: scratch for at least
+    len(ii) pairs, see `pair_workspace` (one that does not fit is refused).
     An exactly coincident pair (r = 0, which a minimiser can reach by symmetry when surface
     particles pair up) adds its density but no force: w′(0) = 0 makes its Φ_ρ force vanish,
     its Φ_∇∇ρ force has no limit there, and its Φ_∇ρ force a_∇ w″(0)(m_j∇ρ_i − m_i∇ρ_j) is
