@@ -32,26 +32,28 @@ from spamcore.studies.timing import best_time
 H, SKIN = 3.0, 0.3
 CELLS = [(4, 3), (16, 12), (128, 117)]  # 48, 768 and 59 904 particles (as forces.py)
 OUT = Path("results/benchmarks")
-# pass: (per pair of the list or in range, flops, bytes loaded and stored by the loop)
+# pass: (per pair of the list or in range, flops, bytes loaded and stored by the loop);
+# i, its position and its sums are read once per run of pairs of one i (about 12 pairs in
+# range here), which is not counted per pair
 PASSES = {
-    # two minimum images (−, ×, +, floor, ×, −) and |x|²; i, j (8 bytes each) and both
-    # positions in, the separation and i, j (4 bytes each in the scratch) out
-    "select": ("listed", 15, 16 + 32 + 16 + 8),
+    # two minimum images (−, ×, +, floor, ×, −) and |x|²; j and the next i (the end of the
+    # run, 8 bytes each) and r_j in, the separation and j (4 bytes in the scratch) out
+    "select": ("listed", 15, 16 + 16 + 16 + 4),
     # (vectorised) |x|², √, q and 1 − q, Lucy's w and w′ (9), 1/r, e; x in, the five rows
     # of Φ_ρ out (e, w, w′, 1/r)
     "geometry": ("in range", 18, 16 + 40),
-    # ρ_i and ρ_j; i, j, w and e_x (the test for r = 0) in, both masses, ρ_i and ρ_j read
-    # and written
-    "sums": ("in range", 4, 8 + 16 + 16 + 32),
-    # the test e_x − e_x ≠ 0, c = a_ρ(δρ_i m_j + δρ_j m_i) w′, c e, F_i and F_j; i, j, w′,
-    # e, masses and δρ in, F_i and F_j read and written
-    "forces": ("in range", 12, 8 + 24 + 16 + 16 + 64),
+    # ρ_i (in a register) and ρ_j; j, w and e_x (the test for r = 0) in, m_j, ρ_j read and
+    # written
+    "sums": ("in range", 4, 4 + 16 + 8 + 16),
+    # the test e_x − e_x ≠ 0, c = a_ρ(δρ_i m_j + δρ_j m_i) w′, c e, F_i (in registers) and
+    # F_j; j, w′, e, m_j and δρ_j in, F_j read and written
+    "forces": ("in range", 12, 4 + 24 + 16 + 32),
 }
 # what must come from beyond L2 per pair once the pair list and scratch no longer fit it:
-# for every listed pair the pair list (i, j); for every pair in range the five rows and
-# (i, j) the sums pass leaves in the scratch (a window of pairs is selected, computed and
-# summed while in L1), and the three rows and (i, j) the force pass reads back
-STREAMED = {"listed": 16, "in range": 40 + 8 + 24 + 8}
+# for every listed pair the pair list (i, j); for every pair in range the five rows and j
+# the sums pass leaves in the scratch (a window of pairs is selected, computed and summed
+# while in L1), and the three rows and j the force pass reads back
+STREAMED = {"listed": 16, "in range": 40 + 4 + 24 + 4}
 L2 = Path("/sys/devices/system/cpu/cpu0/cache/index2/size")
 
 
@@ -146,7 +148,7 @@ def rows(ceilings):
             "streamed_gbytes": streamed / ns,
             "memory_fraction": streamed / ns / ceilings["memory_gbytes"],
             # the pair list and the scratch (GEO rows and i, j for every listed pair)
-            "beyond_l2": listed * (16 + 8 * potentials.GEO + 8) > l2_bytes(),
+            "beyond_l2": listed * (16 + 8 * potentials.GEO + 12) > l2_bytes(),
         })
         print(out[-1])
     return out

@@ -28,10 +28,11 @@ The sums pass first copies the pairs in range (r < h) of the pair list, in order
 scratch list, and the force pass reads only that list: the same pairs in the same order as
 skipping the others one by one, without a mispredicted branch per pair (10–15 % faster
 forces, bit for bit the same).  The scratch list keeps the pair list's runs of pairs of one
-i, so that both passes hold i's sums and force in registers over a run.  Both passes over the pairs (the sums, then the forces) run
-serially below PARALLEL_PAIRS pairs; from there on in CHUNKS fixed chunks of the pair list,
-in parallel, each chunk into its own arrays, added in chunk order — so the result depends
-on the pair list only, not on the number of threads.
+i, so that both passes hold i's sums and force in registers over a run.  Both passes over
+the pairs (the sums, then the forces) run serially below PARALLEL_PAIRS pairs; from there
+on in CHUNKS fixed chunks of the pair list, in parallel, each chunk into its own arrays,
+added in chunk order — so the result depends on the pair list only, not on the number of
+threads.
 """
 
 from dataclasses import dataclass
