@@ -147,8 +147,8 @@ def rows(ceilings):
             "l1_gbytes": loaded / ns, "l1_fraction": loaded / ns / ceilings["l1_gbytes"],
             "streamed_gbytes": streamed / ns,
             "memory_fraction": streamed / ns / ceilings["memory_gbytes"],
-            # the pair list and the scratch (GEO rows and i, j for every listed pair)
-            "beyond_l2": listed * (16 + 8 * potentials.GEO + 12) > l2_bytes(),
+            # the pair list and the scratch (GEO float and INDEX uint32 rows per listed pair)
+            "beyond_l2": listed * (16 + 8 * potentials.GEO + 4 * potentials.INDEX) > l2_bytes(),
         })
         print(out[-1])
     return out

@@ -46,6 +46,7 @@ from spamcore.core.neighbours import minimum_image, pair_list
 TERMS = ("rho", "grad", "curv")  # order of the coefficients and of the energies returned
 POTENTIALS = ("rho", "rho_grad", "rho_curv", "rho_grad_curv")  # the terms switched on
 GEO = 8  # float rows of the per-pair scratch: e_x, e_y, w, w′, 1/r, w′/r, s = w″ − w′/r, s′
+INDEX = 3  # uint32 rows of the scratch: j of each pair; i and the end of its pairs, per run
 WINDOW = 256  # listed pairs selected, then computed, then summed at a time
 PARALLEL_PAIRS = 100_000  # from this many pairs (about 6000 particles at h = 3) the passes
 CHUNKS = 2  # run in this many chunks of pairs, in parallel: results independent of threads
@@ -80,18 +81,19 @@ def pair_workspace(npairs, particles):
     which so allocate nothing (a tenth of a call at 48 particles).  The indices are unsigned
     32-bit: indexing with them needs no test for negative indices, and they take half the
     bytes (together 10–15 % faster forces)."""
-    return (np.empty(GEO * npairs), np.empty(3 * npairs, dtype=np.uint32),
+    return (np.empty(GEO * npairs), np.empty(INDEX * npairs, dtype=np.uint32),
             np.empty(CHUNKS, dtype=np.int64), np.empty(particles), np.empty(particles),
             np.empty((particles, 2)), np.empty((particles, 2)))
 
 
 @njit(cache=True)
 def _chunk_scratch(work, lo, hi):
-    """The scratch of the pairs lo ≤ p < hi: (GEO, hi − lo) and (3, hi − lo) C-contiguous
+    """The scratch of the pairs lo ≤ p < hi: (GEO, hi − lo) and (INDEX, hi − lo) C-contiguous
     blocks of their own, indexed from 0.  (Loops that index one shared array from a start
     lo unknown to the compiler ran 25 % slower: it must allow for negative indices.)"""
     n = hi - lo
-    return work[0][GEO * lo:GEO * hi].reshape((GEO, n)), work[1][3 * lo:3 * hi].reshape((3, n))
+    return (work[0][GEO * lo:GEO * hi].reshape((GEO, n)),
+            work[1][INDEX * lo:INDEX * hi].reshape((INDEX, n)))
 
 
 @njit(cache=True)
@@ -99,7 +101,7 @@ def _check_workspace(work, npairs, particles):
     """Refuse scratch made for fewer pairs than the list has (it would be written past its
     end; numba's parallel loops do not pass exceptions on, so this runs before them) or for
     another number of particles."""
-    if work[1].size < 3 * npairs or work[3].size != particles:
+    if work[1].size < INDEX * npairs or work[3].size != particles:
         raise ValueError("the pair workspace does not fit the pair list and the particles: "
                          "make it with pair_workspace(len(ii), len(positions))")
 
