@@ -175,11 +175,17 @@ def test_small_systems_take_the_serial_passes_bit_for_bit():
     np.testing.assert_array_equal(energies, serial_energies)
 
 
-def test_a_reused_workspace_gives_the_forces_of_a_fresh_one():
-    """The serial passes keep ρ_i, ∇ρ_i and the curvatures in the workspace: whatever a
-    call left there (NaN here, then another call's sums with other terms) changes no bit."""
-    start = system.perturbed_lattice("square", (8, 8), 0.05, 2, 1.0)
-    ii, jj = neighbours.pair_list(start.positions, start.box, 3.3)
+@pytest.mark.parametrize("size", ["small", "large"])
+def test_a_reused_workspace_gives_the_forces_of_a_fresh_one(request, size):
+    """The passes keep ρ_i, ∇ρ_i and the curvatures in the workspace (the parallel ones also
+    each chunk's sums and forces): whatever a call left there (NaN here, then another call's
+    sums with other terms) changes no bit, serial or in chunks."""
+    if size == "large":
+        start, ii, jj, _ = request.getfixturevalue("large_scene")
+    else:
+        start = system.perturbed_lattice("square", (8, 8), 0.05, 2, 1.0)
+        ii, jj = neighbours.pair_list(start.positions, start.box, 3.3)
+    assert (ii.size >= potentials.PARALLEL_PAIRS) == (size == "large")
     kid, box, masses = kernels.kernel("m4").id, start.box, start.masses
     used = potentials.pair_workspace(ii.size, len(masses))
     for scratch in used[3:]:

@@ -77,13 +77,19 @@ def pair_workspace(npairs, particles):
     """Scratch of `forces` for a pair list of npairs pairs among `particles` particles
     (reused between calls): per pair the GEO floats of `_add_pair_sums`, and the pairs in
     range as runs (`_select_in_range`), flat (see `_chunk_scratch`); the number of runs of
-    each chunk; and per particle ρ_i, ρ_i − ρ0, ∇ρ_i and (A_i, B_i) of the serial passes,
-    which so allocate nothing (a tenth of a call at 48 particles).  The indices are unsigned
-    32-bit: indexing with them needs no test for negative indices, and they take half the
-    bytes (together 10–15 % faster forces)."""
+    each chunk; per particle ρ_i, ρ_i − ρ0, ∇ρ_i and (A_i, B_i), which so allocate nothing
+    (a tenth of a call at 48 particles); and, for a list of PARALLEL_PAIRS pairs or more,
+    each chunk's own ρ_i, ∇ρ_i, (A_i, B_i) and F_i (`_chunked_pair_sums`), which a call
+    would otherwise allocate afresh (a tenth of a call at 12 288 particles, and a part of
+    it that does not run in parallel).  The indices are unsigned 32-bit: indexing with them
+    needs no test for negative indices, and they take half the bytes (together 10–15 %
+    faster forces)."""
+    chunked = particles if npairs >= PARALLEL_PAIRS else 0
     return (np.empty(GEO * npairs), np.empty(INDEX * npairs, dtype=np.uint32),
             np.empty(CHUNKS, dtype=np.int64), np.empty(particles), np.empty(particles),
-            np.empty((particles, 2)), np.empty((particles, 2)))
+            np.empty((particles, 2)), np.empty((particles, 2)), np.empty((CHUNKS, chunked)),
+            np.empty((CHUNKS, chunked, 2)), np.empty((CHUNKS, chunked, 2)),
+            np.empty((CHUNKS, chunked, 2)))
 
 
 @njit(cache=True)
@@ -327,22 +333,28 @@ def _chunk_bounds(npairs):
 
 @njit(cache=True, parallel=True)
 def _chunked_pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad, with_curv):
-    """`_add_pair_sums` over CHUNKS chunks of pairs in parallel, each into its own arrays,
-    added up in chunk order (the same result for any number of threads); the number of
-    runs of each chunk's pairs in range goes to work[2][c]."""
-    n = masses.size
+    """`_add_pair_sums` over CHUNKS chunks of pairs in parallel, each into its own arrays
+    of the workspace, added up in chunk order into its ρ_i, ∇ρ_i and (A_i, B_i), from
+    ρ_i = m_i w(0) (the same result for any number of threads); the number of runs of each
+    chunk's pairs in range goes to work[2][c]."""
     bounds = _chunk_bounds(ii.size)
-    rho = np.zeros((CHUNKS, n))
-    grad = np.zeros((CHUNKS, n if with_grad else 0, 2))  # only the sums a term needs
-    curv = np.zeros((CHUNKS, n if with_curv else 0, 2))
+    rho, grad, curv = work[7], work[8], work[9]  # each chunk's own
     for c in prange(CHUNKS):
+        rho[c][:] = 0.0
+        if with_grad:
+            grad[c][:] = 0.0
+        if with_curv:
+            curv[c][:] = 0.0
         lo, hi = bounds[c], bounds[c + 1]
         geo, pairs = _chunk_scratch(work, lo, hi)
         work[2][c] = _add_pair_sums(pos, box, masses, ii[lo:hi], jj[lo:hi], kid, h, geo,
                                     pairs, with_grad, with_curv, rho[c], grad[c], curv[c])
-    total_rho = masses * kernels.derivatives(kid, 0.0, h)[0]
-    total_grad = np.zeros((n, 2))
-    total_curv = np.zeros((n, 2))
+    total_rho, total_grad, total_curv = work[3], work[5], work[6]
+    w0 = kernels.derivatives(kid, 0.0, h)[0]
+    for k in range(masses.size):
+        total_rho[k] = masses[k] * w0
+    total_grad[:] = 0.0
+    total_curv[:] = 0.0
     for c in range(CHUNKS):
         total_rho += rho[c]
         if with_grad:
@@ -355,10 +367,11 @@ def _chunked_pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad, with_c
 @njit(cache=True, parallel=True)
 def _chunked_pair_forces(npairs, masses, coeffs, drho, grad, curv, work, force):
     """`_add_pair_forces` over the CHUNKS chunks of `_chunked_pair_sums` in parallel, each
-    into its own array, added up in chunk order into `force`."""
+    into its own array of the workspace, added up in chunk order into `force`."""
     bounds = _chunk_bounds(npairs)
-    parts = np.zeros((CHUNKS, masses.size, 2))
+    parts = work[10]
     for c in prange(CHUNKS):
+        parts[c][:] = 0.0
         geo, pairs = _chunk_scratch(work, bounds[c], bounds[c + 1])
         _add_pair_forces(masses, coeffs, drho, grad, curv, geo, pairs, work[2][c], parts[c])
     force[:] = 0.0
@@ -391,6 +404,15 @@ def _pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad, with_curv):
         return _chunked_pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad,
                                   with_curv)
     return _serial_pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad, with_curv)
+
+
+@njit(cache=True)
+def _density_excess(rho, rho0, work):
+    """ρ_i − ρ0, into the workspace."""
+    drho = work[4]
+    for k in range(rho.size):
+        drho[k] = rho[k] - rho0
+    return drho
 
 
 @njit(cache=True)
@@ -430,7 +452,7 @@ def forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, work):
     _check_workspace(work, ii.size, masses.size)
     rho, grad, curv = _chunked_pair_sums(pos, box, masses, ii, jj, kid, h, work,
                                          coeffs[1] != 0.0, coeffs[2] != 0.0)
-    drho = rho - rho0
+    drho = _density_excess(rho, rho0, work)
     _chunked_pair_forces(ii.size, masses, coeffs, drho, grad, curv, work, force)
     return _energies(coeffs, drho, grad, curv)
 
@@ -442,9 +464,7 @@ def serial_forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, work):
     _check_workspace(work, ii.size, masses.size)
     rho, grad, curv = _serial_pair_sums(pos, box, masses, ii, jj, kid, h, work,
                                         coeffs[1] != 0.0, coeffs[2] != 0.0)
-    drho = work[4]
-    for k in range(rho.size):
-        drho[k] = rho[k] - rho0
+    drho = _density_excess(rho, rho0, work)
     force[:] = 0.0
     geo, pairs = _chunk_scratch(work, 0, ii.size)
     _add_pair_forces(masses, coeffs, drho, grad, curv, geo, pairs, work[2][0], force)
