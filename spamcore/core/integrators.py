@@ -71,6 +71,32 @@ def _needs_rebuild(pos, vel, ref, box, dt, skin):
 
 
 @njit(cache=True)
+def _kick(vel, force, inv_m, c):
+    """v += c F/m, in place, without the temporary arrays of the array expression (which,
+    at 12 288 particles, are fresh pages each step: 10 % of a velocity-Verlet step)."""
+    for k in range(vel.shape[0]):
+        for d in range(2):
+            vel[k, d] += c * force[k, d] * inv_m[k, 0]
+
+
+@njit(cache=True)
+def _drift(pos, vel, c):
+    """q += c v, in place."""
+    for k in range(pos.shape[0]):
+        for d in range(2):
+            pos[k, d] += c * vel[k, d]
+
+
+@njit(cache=True)
+def _kinetic_energy(masses, vel):
+    """½ Σ_i m_i |v_i|², added in particle order."""
+    total = 0.0
+    for k in range(masses.size):
+        total += masses[k] * (vel[k, 0] * vel[k, 0] + vel[k, 1] * vel[k, 1])
+    return 0.5 * total
+
+
+@njit(cache=True)
 def _rk4_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h, coeffs, rho0, scratch, work):
     """One RK4 step; on entry `force` is F(q), on exit F(q_new). Returns the energies at q_new.
 
@@ -105,10 +131,10 @@ def _rk4_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h, coeffs, r
 @njit(cache=True)
 def _verlet_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h, coeffs, rho0, scratch):
     """One velocity-Verlet step; `force` is F(q) on entry and F(q_new) on exit."""
-    vel += 0.5 * dt * force * inv_m
-    pos += dt * vel
+    _kick(vel, force, inv_m, 0.5 * dt)
+    _drift(pos, vel, dt)
     energies = potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, scratch)
-    vel += 0.5 * dt * force * inv_m
+    _kick(vel, force, inv_m, 0.5 * dt)
     return energies
 
 
@@ -120,11 +146,13 @@ def _rk2_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h, coeffs, r
     """
     q0, vhalf = work[0], work[1]
     q0[:] = pos
-    vhalf[:] = vel + 0.5 * dt * force * inv_m
-    pos += 0.5 * dt * vel
+    vhalf[:] = vel
+    _kick(vhalf, force, inv_m, 0.5 * dt)
+    _drift(pos, vel, 0.5 * dt)
     potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, scratch)
-    pos[:] = q0 + dt * vhalf
-    vel += dt * force * inv_m
+    pos[:] = q0
+    _drift(pos, vhalf, dt)
+    _kick(vel, force, inv_m, dt)
     return potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, scratch)
 
 
@@ -163,7 +191,7 @@ def advance(pos, vel, force, masses, box, kid, h, coeffs, rho0, integrator, dt, 
                                     coeffs, rho0, scratch)
         if friction > 0.0:
             vel *= decay
-        kinetic = 0.5 * np.sum(masses * (vel[:, 0] ** 2 + vel[:, 1] ** 2))
+        kinetic = _kinetic_energy(masses, vel)
         total = kinetic + energies[0] + energies[1] + energies[2]
         if not np.isfinite(total):
             return NONFINITE, step + 1, ii, jj, energies, kinetic, rebuilds
