@@ -73,7 +73,7 @@ def _needs_rebuild(pos, vel, ref, box, dt, skin):
 @njit(cache=True)
 def _kick(vel, force, inv_m, c):
     """v += c F/m, in place, without the temporary arrays of the array expression (which,
-    at 12 288 particles, are fresh pages each step: 10 % of a velocity-Verlet step)."""
+    at 12 288 particles, are fresh pages each step: 7–11 % of a velocity-Verlet step)."""
     for k in range(vel.shape[0]):
         for d in range(2):
             vel[k, d] += c * force[k, d] * inv_m[k, 0]
