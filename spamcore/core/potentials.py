@@ -46,6 +46,7 @@ from spamcore.core.neighbours import minimum_image, pair_list
 TERMS = ("rho", "grad", "curv")  # order of the coefficients and of the energies returned
 POTENTIALS = ("rho", "rho_grad", "rho_curv", "rho_grad_curv")  # the terms switched on
 GEO = 8  # float rows of the per-pair scratch: e_x, e_y, w, w′, 1/r, w′/r, s = w″ − w′/r, s′
+CHUNK_SUMS = 7  # floats per particle of a chunk's own sums and force: ρ, ∇ρ, (A, B), F
 INDEX = 3  # uint32 rows of the scratch: j of each pair; i and the end of its pairs, per run
 WINDOW = 256  # listed pairs selected, then computed, then summed at a time
 PARALLEL_PAIRS = 100_000  # from this many pairs (about 6000 particles at h = 3) the passes
@@ -79,17 +80,26 @@ def pair_workspace(npairs, particles):
     range as runs (`_select_in_range`), flat (see `_chunk_scratch`); the number of runs of
     each chunk; per particle ρ_i, ρ_i − ρ0, ∇ρ_i and (A_i, B_i), which so allocate nothing
     (a tenth of a call at 48 particles); and, for a list of PARALLEL_PAIRS pairs or more,
-    each chunk's own ρ_i, ∇ρ_i, (A_i, B_i) and F_i (`_chunked_pair_sums`), which a call
-    would otherwise allocate afresh (a tenth of a call at 12 288 particles, and a part of
-    it that does not run in parallel).  The indices are unsigned 32-bit: indexing with them
-    needs no test for negative indices, and they take half the bytes (together 10–15 %
-    faster forces)."""
+    each chunk's own ρ_i, ∇ρ_i, (A_i, B_i) and F_i in one array (`_chunk_sums`), which a
+    call would otherwise allocate afresh (a tenth of a call at 12 288 particles, and a part
+    of it that does not run in parallel; one array, not four: each array of the workspace
+    is counted in and out by every call that passes it on).  The indices are unsigned
+    32-bit: indexing with them needs no test for negative indices, and they take half the
+    bytes (together 10–15 % faster forces)."""
     chunked = particles if npairs >= PARALLEL_PAIRS else 0
     return (np.empty(GEO * npairs), np.empty(INDEX * npairs, dtype=np.uint32),
             np.empty(CHUNKS, dtype=np.int64), np.empty(particles), np.empty(particles),
-            np.empty((particles, 2)), np.empty((particles, 2)), np.empty((CHUNKS, chunked)),
-            np.empty((CHUNKS, chunked, 2)), np.empty((CHUNKS, chunked, 2)),
-            np.empty((CHUNKS, chunked, 2)))
+            np.empty((particles, 2)), np.empty((particles, 2)),
+            np.empty((CHUNKS, CHUNK_SUMS * chunked)))
+
+
+@njit(cache=True)
+def _chunk_sums(work, c, n):
+    """Chunk c's own ρ_i (n), ∇ρ_i, (A_i, B_i) and F_i ((n, 2) each) of the parallel passes:
+    views of the workspace's row c."""
+    row = work[7][c]
+    return (row[:n], row[n:3 * n].reshape((n, 2)), row[3 * n:5 * n].reshape((n, 2)),
+            row[5 * n:7 * n].reshape((n, 2)))
 
 
 @njit(cache=True)
@@ -337,30 +347,32 @@ def _chunked_pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad, with_c
     of the workspace, added up in chunk order into its ρ_i, ∇ρ_i and (A_i, B_i), from
     ρ_i = m_i w(0) (the same result for any number of threads); the number of runs of each
     chunk's pairs in range goes to work[2][c]."""
+    n = masses.size
     bounds = _chunk_bounds(ii.size)
-    rho, grad, curv = work[7], work[8], work[9]  # each chunk's own
     for c in prange(CHUNKS):
-        rho[c][:] = 0.0
+        rho, grad, curv, _ = _chunk_sums(work, c, n)
+        rho[:] = 0.0
         if with_grad:
-            grad[c][:] = 0.0
+            grad[:] = 0.0
         if with_curv:
-            curv[c][:] = 0.0
+            curv[:] = 0.0
         lo, hi = bounds[c], bounds[c + 1]
         geo, pairs = _chunk_scratch(work, lo, hi)
         work[2][c] = _add_pair_sums(pos, box, masses, ii[lo:hi], jj[lo:hi], kid, h, geo,
-                                    pairs, with_grad, with_curv, rho[c], grad[c], curv[c])
+                                    pairs, with_grad, with_curv, rho, grad, curv)
     total_rho, total_grad, total_curv = work[3], work[5], work[6]
     w0 = kernels.derivatives(kid, 0.0, h)[0]
-    for k in range(masses.size):
+    for k in range(n):
         total_rho[k] = masses[k] * w0
     total_grad[:] = 0.0
     total_curv[:] = 0.0
     for c in range(CHUNKS):
-        total_rho += rho[c]
+        rho, grad, curv, _ = _chunk_sums(work, c, n)
+        total_rho += rho
         if with_grad:
-            total_grad += grad[c]
+            total_grad += grad
         if with_curv:
-            total_curv += curv[c]
+            total_curv += curv
     return total_rho, total_grad, total_curv
 
 
@@ -369,14 +381,14 @@ def _chunked_pair_forces(npairs, masses, coeffs, drho, grad, curv, work, force):
     """`_add_pair_forces` over the CHUNKS chunks of `_chunked_pair_sums` in parallel, each
     into its own array of the workspace, added up in chunk order into `force`."""
     bounds = _chunk_bounds(npairs)
-    parts = work[10]
     for c in prange(CHUNKS):
-        parts[c][:] = 0.0
+        part = _chunk_sums(work, c, masses.size)[3]
+        part[:] = 0.0
         geo, pairs = _chunk_scratch(work, bounds[c], bounds[c + 1])
-        _add_pair_forces(masses, coeffs, drho, grad, curv, geo, pairs, work[2][c], parts[c])
+        _add_pair_forces(masses, coeffs, drho, grad, curv, geo, pairs, work[2][c], part)
     force[:] = 0.0
     for c in range(CHUNKS):
-        force += parts[c]
+        force += _chunk_sums(work, c, masses.size)[3]
 
 
 @njit(cache=True)
