@@ -82,8 +82,8 @@ def pair_workspace(npairs, particles):
     (a tenth of a call at 48 particles); and, for a list of PARALLEL_PAIRS pairs or more,
     each chunk's own ρ_i, ∇ρ_i, (A_i, B_i) and F_i in one array (`_chunk_sums`), which a
     call would otherwise allocate afresh (a tenth of a call at 12 288 particles, and a part
-    of it that does not run in parallel; one array, not four: each array of the workspace
-    is counted in and out by every call that passes it on).  The indices are unsigned
+    of it that does not run in parallel; one array rather than four keeps short the tuple
+    that every call of the passes hands on).  The indices are unsigned
     32-bit: indexing with them needs no test for negative indices, and they take half the
     bytes (together 10–15 % faster forces)."""
     chunked = particles if npairs >= PARALLEL_PAIRS else 0
@@ -96,10 +96,10 @@ def pair_workspace(npairs, particles):
 @njit(cache=True)
 def _chunk_sums(work, c, n):
     """Chunk c's own ρ_i (n), ∇ρ_i, (A_i, B_i) and F_i ((n, 2) each) of the parallel passes:
-    views of the workspace's row c."""
+    views of the workspace's row c, CHUNK_SUMS floats per particle in that order."""
     row = work[7][c]
     return (row[:n], row[n:3 * n].reshape((n, 2)), row[3 * n:5 * n].reshape((n, 2)),
-            row[5 * n:7 * n].reshape((n, 2)))
+            row[5 * n:CHUNK_SUMS * n].reshape((n, 2)))
 
 
 @njit(cache=True)
