@@ -165,6 +165,22 @@ def test_parallel_forces_do_not_depend_on_the_number_of_threads(large_scene):
     np.testing.assert_array_equal(one[1], every[1])
 
 
+def test_the_first_chunk_adds_its_densities_as_the_serial_passes_do(large_scene):
+    """Chunk 0 adds into the totals from ρ_i = m_i w(0): where no later chunk's pair
+    touches i, the parallel ρ_i is the serial sum of the first chunk's pairs, bit for bit."""
+    start, ii, jj, _ = large_scene
+    first = ii.size // potentials.CHUNKS  # the end of the first chunk
+    assert first < potentials.PARALLEL_PAIRS  # its own density takes the serial passes
+    args = (start.positions, start.box, start.masses)
+    kid = kernels.kernel("m4").id
+    parallel = potentials.density(*args, ii, jj, kid, 3.0)
+    serial = potentials.density(*args, ii[:first], jj[:first], kid, 3.0)
+    alone = np.ones(len(start.masses), dtype=bool)
+    alone[ii[first:]] = alone[jj[first:]] = False
+    assert 0.3 < alone.mean() < 0.7
+    np.testing.assert_array_equal(parallel[alone], serial[alone])
+
+
 def test_small_systems_take_the_serial_passes_bit_for_bit():
     start = system.perturbed_lattice("square", (8, 8), 0.05, 2, 1.0)
     scene = (start, *neighbours.pair_list(start.positions, start.box, 3.3),

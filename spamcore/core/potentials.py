@@ -30,9 +30,9 @@ skipping the others one by one, without a mispredicted branch per pair (10–15 
 forces, bit for bit the same).  The scratch list keeps the pair list's runs of pairs of one
 i, so that both passes hold i's sums and force in registers over a run.  Both passes over
 the pairs (the sums, then the forces) run serially below PARALLEL_PAIRS pairs; from there
-on in CHUNKS fixed chunks of the pair list, in parallel, each chunk into its own arrays,
-added in chunk order — so the result depends on the pair list only, not on the number of
-threads.
+on in CHUNKS fixed chunks of the pair list, in parallel, the first into the totals, each
+other chunk into its own arrays, added in chunk order — so the result depends on the pair
+list only, not on the number of threads.
 """
 
 from dataclasses import dataclass
@@ -80,24 +80,25 @@ def pair_workspace(npairs, particles):
     range as runs (`_select_in_range`), flat (see `_chunk_scratch`); the number of runs of
     each chunk; per particle ρ_i, ρ_i − ρ0, ∇ρ_i and (A_i, B_i), which so allocate nothing
     (a tenth of a call at 48 particles); and, for a list of PARALLEL_PAIRS pairs or more,
-    each chunk's own ρ_i, ∇ρ_i, (A_i, B_i) and F_i in one array (`_chunk_sums`), which a
-    call would otherwise allocate afresh (a tenth of a call at 12 288 particles, and a part
-    of it that does not run in parallel; one array rather than four keeps short the tuple
-    that every call of the passes hands on).  The indices are unsigned
-    32-bit: indexing with them needs no test for negative indices, and they take half the
-    bytes (together 10–15 % faster forces)."""
+    the own ρ_i, ∇ρ_i, (A_i, B_i) and F_i of each chunk but the first (which adds into the
+    totals) in one array (`_chunk_sums`), which a call would otherwise allocate afresh (a
+    tenth of a call at 12 288 particles, and a part of it that does not run in parallel;
+    one array rather than four keeps short the tuple that every call of the passes hands
+    on).  The indices are unsigned 32-bit: indexing with them needs no test for negative
+    indices, and they take half the bytes (together 10–15 % faster forces)."""
     chunked = particles if npairs >= PARALLEL_PAIRS else 0
     return (np.empty(GEO * npairs), np.empty(INDEX * npairs, dtype=np.uint32),
             np.empty(CHUNKS, dtype=np.int64), np.empty(particles), np.empty(particles),
             np.empty((particles, 2)), np.empty((particles, 2)),
-            np.empty((CHUNKS, CHUNK_SUMS * chunked)))
+            np.empty((CHUNKS - 1, CHUNK_SUMS * chunked)))
 
 
 @njit(cache=True)
 def _chunk_sums(work, c, n):
-    """Chunk c's own ρ_i (n), ∇ρ_i, (A_i, B_i) and F_i ((n, 2) each) of the parallel passes:
-    views of the workspace's row c, CHUNK_SUMS floats per particle in that order."""
-    row = work[7][c]
+    """The own ρ_i (n), ∇ρ_i, (A_i, B_i) and F_i ((n, 2) each) of chunk c ≥ 1 of the
+    parallel passes (chunk 0 adds into the totals): views of the workspace's row c − 1,
+    CHUNK_SUMS floats per particle in that order."""
+    row = work[7][c - 1]
     return (row[:n], row[n:3 * n].reshape((n, 2)), row[3 * n:5 * n].reshape((n, 2)),
             row[5 * n:CHUNK_SUMS * n].reshape((n, 2)))
 
@@ -341,32 +342,44 @@ def _chunk_bounds(npairs):
     return (np.arange(CHUNKS + 1) * npairs) // CHUNKS
 
 
+@njit(cache=True)
+def _initial_sums(masses, kid, h, work):
+    """The workspace's ρ_i = m_i w(0) (the self term), ∇ρ_i = 0 and (A_i, B_i) = 0, from
+    which the pairs are added (A = ρ_xx − ρ_yy, B = 2 ρ_xy)."""
+    rho, grad, curv = work[3], work[5], work[6]
+    w0 = kernels.derivatives(kid, 0.0, h)[0]
+    for k in range(masses.size):
+        rho[k] = masses[k] * w0
+    grad[:] = 0.0
+    curv[:] = 0.0
+    return rho, grad, curv
+
+
 @njit(cache=True, parallel=True)
 def _chunked_pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad, with_curv):
-    """`_add_pair_sums` over CHUNKS chunks of pairs in parallel, each into its own arrays
-    of the workspace, added up in chunk order into its ρ_i, ∇ρ_i and (A_i, B_i), from
-    ρ_i = m_i w(0) (the same result for any number of threads); the number of runs of each
-    chunk's pairs in range goes to work[2][c]."""
+    """`_add_pair_sums` over CHUNKS chunks of pairs in parallel: chunk 0 into the
+    workspace's ρ_i, ∇ρ_i and (A_i, B_i) from ρ_i = m_i w(0), as the serial passes add, and
+    each other chunk into arrays of its own (`_chunk_sums`), then added to those in chunk
+    order (the same result for any number of threads); the number of runs of each chunk's
+    pairs in range goes to work[2][c]."""
     n = masses.size
     bounds = _chunk_bounds(ii.size)
     for c in prange(CHUNKS):
-        rho, grad, curv, _ = _chunk_sums(work, c, n)
-        rho[:] = 0.0
-        if with_grad:
-            grad[:] = 0.0
-        if with_curv:
-            curv[:] = 0.0
+        if c == 0:
+            rho, grad, curv = _initial_sums(masses, kid, h, work)
+        else:
+            rho, grad, curv, _ = _chunk_sums(work, c, n)
+            rho[:] = 0.0
+            if with_grad:
+                grad[:] = 0.0
+            if with_curv:
+                curv[:] = 0.0
         lo, hi = bounds[c], bounds[c + 1]
         geo, pairs = _chunk_scratch(work, lo, hi)
         work[2][c] = _add_pair_sums(pos, box, masses, ii[lo:hi], jj[lo:hi], kid, h, geo,
                                     pairs, with_grad, with_curv, rho, grad, curv)
     total_rho, total_grad, total_curv = work[3], work[5], work[6]
-    w0 = kernels.derivatives(kid, 0.0, h)[0]
-    for k in range(n):
-        total_rho[k] = masses[k] * w0
-    total_grad[:] = 0.0
-    total_curv[:] = 0.0
-    for c in range(CHUNKS):
+    for c in range(1, CHUNKS):
         rho, grad, curv, _ = _chunk_sums(work, c, n)
         total_rho += rho
         if with_grad:
@@ -378,16 +391,16 @@ def _chunked_pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad, with_c
 
 @njit(cache=True, parallel=True)
 def _chunked_pair_forces(npairs, masses, coeffs, drho, grad, curv, work, force):
-    """`_add_pair_forces` over the CHUNKS chunks of `_chunked_pair_sums` in parallel, each
-    into its own array of the workspace, added up in chunk order into `force`."""
+    """`_add_pair_forces` over the CHUNKS chunks of `_chunked_pair_sums` in parallel, chunk
+    0 into `force` and each other chunk into an array of its own, added to it in chunk
+    order."""
     bounds = _chunk_bounds(npairs)
     for c in prange(CHUNKS):
-        part = _chunk_sums(work, c, masses.size)[3]
+        part = force if c == 0 else _chunk_sums(work, c, masses.size)[3]
         part[:] = 0.0
         geo, pairs = _chunk_scratch(work, bounds[c], bounds[c + 1])
         _add_pair_forces(masses, coeffs, drho, grad, curv, geo, pairs, work[2][c], part)
-    force[:] = 0.0
-    for c in range(CHUNKS):
+    for c in range(1, CHUNKS):
         force += _chunk_sums(work, c, masses.size)[3]
 
 
@@ -395,12 +408,7 @@ def _chunked_pair_forces(npairs, masses, coeffs, drho, grad, curv, work, force):
 def _serial_pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad, with_curv):
     """`_add_pair_sums` over every pair in one pass, from ρ_i = m_i w(0), into the
     workspace's ρ_i, ∇ρ_i and (A_i, B_i); the number of runs goes to work[2][0]."""
-    rho, grad, curv = work[3], work[5], work[6]  # A = ρ_xx − ρ_yy, B = 2 ρ_xy
-    w0 = kernels.derivatives(kid, 0.0, h)[0]
-    for k in range(masses.size):
-        rho[k] = masses[k] * w0
-    grad[:] = 0.0
-    curv[:] = 0.0
+    rho, grad, curv = _initial_sums(masses, kid, h, work)
     geo, pairs = _chunk_scratch(work, 0, ii.size)
     work[2][0] = _add_pair_sums(pos, box, masses, ii, jj, kid, h, geo, pairs, with_grad,
                                 with_curv, rho, grad, curv)
