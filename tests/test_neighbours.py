@@ -62,10 +62,31 @@ def test_minimum_image_of_arrays_broadcasts_over_the_box():
 
 
 def test_a_clump_far_denser_than_the_box_average_is_listed_in_full():
-    """The pair arrays are sized for a uniform density; a clump needs them grown."""
+    """The pair arrays are sized for a uniform density; a clump needs them grown, five
+    times, each time in the middle of the search, which goes on where it stopped: every
+    pair once, each particle's in one run, the runs in the order of i."""
     rng = np.random.default_rng(3)
     pos = np.vstack([rng.uniform(0.0, 40.0, (20, 2)), 20.0 + rng.uniform(0.0, 0.5, (80, 2))])
     box = np.array([40.0, 40.0])
     i, j = neighbours.pair_list(pos, box, 3.0)
     assert i.size >= 3160  # the clump alone: 80 · 79 / 2, beyond the first size (196)
+    assert len(_as_set(i, j)) == i.size
     assert _as_set(i, j) == _as_set(*neighbours.brute_force_pair_list(pos, box, 3.0))
+    assert np.all(np.diff(i) >= 0)
+
+
+def test_a_patch_in_empty_space_lists_its_pairs_as_a_box_it_fills_does():
+    """A patch in a box four times its area holds about four times the pairs its mean
+    density predicts: the arrays grow, and the pairs come in the order that the same patch
+    gives in a box it fills, where they do not grow (the same cells, each particle's
+    partners found in the same order)."""
+    rng = np.random.default_rng(4)
+    patch = rng.uniform(0.0, 12.0, (150, 2))
+    filled = neighbours.pair_list(patch, np.array([12.0, 12.0]), 3.0)
+    # the same cells of side 3 (the first 4 × 4 of 8 × 8), and no image closer than 12
+    sparse = neighbours.pair_list(patch, np.array([24.0, 24.0]), 3.0)
+    inside = [np.hypot(*neighbours.minimum_image(patch[i] - patch[j], 12.0)) ==
+              np.hypot(*(patch[i] - patch[j])) for i, j in zip(*filled, strict=True)]
+    keep = np.array(inside)
+    np.testing.assert_array_equal(sparse[0], filled[0][keep])
+    np.testing.assert_array_equal(sparse[1], filled[1][keep])

@@ -63,17 +63,37 @@ def _bin(pos, box, ncx, ncy):
 
 
 @njit(cache=True)
-def _fill_pairs(pos, box, cutoff, cells, xs, ys, ii, jj):
-    """Write the pairs i < j within the cutoff into ii, jj; return their count, or −1 when
-    ii is too short.  cells = (ncx, ncy, cell, start, order) of `_bin`; xs, ys: the
-    coordinates in cell order, so that a cell's particles are read from consecutive memory."""
+def _most_candidates(cells, offx, offy):
+    """The most particles any cell and its neighbours hold: a bound on one particle's pairs."""
+    ncx, ncy, _, start, _ = cells
+    most = 0
+    for cy in range(ncy):
+        for cx in range(ncx):
+            candidates = 0
+            for ox in offx:
+                for oy in offy:
+                    c = (cx + ox) % ncx + ncx * ((cy + oy) % ncy)
+                    candidates += start[c + 1] - start[c]
+            most = max(most, candidates)
+    return most
+
+
+@njit(cache=True)
+def _fill_pairs(pos, box, cutoff, cells, xs, ys, ii, jj, first, count):
+    """Write the pairs i < j within the cutoff of the particles i = first, first + 1, …
+    into ii, jj from entry `count` on; return (count, i): the entries then written and the
+    first particle whose pairs might not fit (N when all did), whose search has not begun.
+    cells = (ncx, ncy, cell, start, order) of `_bin`; xs, ys: the coordinates in cell
+    order, so that a cell's particles are read from consecutive memory."""
     ncx, ncy, cell, start, order = cells
     offx = _cell_offsets(ncx)
     offy = _cell_offsets(ncy)
     rc2 = cutoff * cutoff
     lx, ly = box[0], box[1]
-    count = 0
-    for i in range(pos.shape[0]):
+    room = _most_candidates(cells, offx, offy)
+    for i in range(first, pos.shape[0]):
+        if count + room > ii.size:
+            return count, i
         cx = cell[i] % ncx
         cy = cell[i] // ncx
         xi, yi = pos[i, 0], pos[i, 1]
@@ -88,12 +108,18 @@ def _fill_pairs(pos, box, cutoff, cells, xs, ys, ii, jj):
                     dx = minimum_image(xi - xs[s], lx)
                     dy = minimum_image(yi - ys[s], ly)
                     if dx * dx + dy * dy < rc2:
-                        if count == ii.size:
-                            return -1
                         ii[count] = i
                         jj[count] = j
                         count += 1
-    return count
+    return count, pos.shape[0]
+
+
+@njit(cache=True)
+def _grown(pairs, count):
+    """A twice as long array holding the first `count` entries of `pairs`."""
+    out = np.empty(2 * pairs.size, dtype=pairs.dtype)
+    out[:count] = pairs[:count]
+    return out
 
 
 @njit(cache=True)
@@ -103,7 +129,9 @@ def pair_list(positions, box, cutoff):
 
     Cost O(N), one pass: particles are binned into cells no shorter than the cutoff and
     only neighbouring cells are searched.  The arrays are first sized for 1.5 × the pairs
-    of a uniform density, N² π rc² / (2 L_x L_y), and doubled in the rare case that is short.
+    of a uniform density, N² π rc² / (2 L_x L_y); where that is short (a patch or a slab in
+    empty space holds more pairs than its mean density predicts), they are doubled and the
+    search goes on from the particle it had reached, rather than starting again.
     """
     n = positions.shape[0]
     ncx = max(1, int(box[0] // cutoff))
@@ -112,14 +140,15 @@ def pair_list(positions, box, cutoff):
     xs = positions[order, 0].copy()
     ys = positions[order, 1].copy()
     size = int(0.75 * np.pi * cutoff * cutoff * n * n / (box[0] * box[1])) + 64
-    while True:
-        ii = np.empty(size, dtype=np.int64)
-        jj = np.empty(size, dtype=np.int64)
-        count = _fill_pairs(positions, box, cutoff, (ncx, ncy, cell, start, order), xs, ys,
-                            ii, jj)
-        if count >= 0:
-            return ii[:count].copy(), jj[:count].copy()
-        size *= 2
+    ii = np.empty(size, dtype=np.int64)
+    jj = np.empty(size, dtype=np.int64)
+    count, done = _fill_pairs(positions, box, cutoff, (ncx, ncy, cell, start, order), xs,
+                              ys, ii, jj, 0, 0)
+    while done < n:
+        ii, jj = _grown(ii, count), _grown(jj, count)
+        count, done = _fill_pairs(positions, box, cutoff, (ncx, ncy, cell, start, order),
+                                  xs, ys, ii, jj, done, count)
+    return ii[:count].copy(), jj[:count].copy()
 
 
 def brute_force_pair_list(positions, box, cutoff):
