@@ -101,10 +101,11 @@ def _fill_pairs(pos, box, cutoff, cells, xs, ys, ii, jj, first, count):
             for oy in offy:
                 c = (cx + ox) % ncx + ncx * ((cy + oy) % ncy)
                 # unsigned s: indexing needs no test for negative indices (15 % faster)
-                for s in range(np.uint64(start[c]), np.uint64(start[c + 1])):
+                begin, end = np.uint64(start[c]), np.uint64(start[c + 1])
+                while begin < end and order[begin] <= i:  # a cell's j ascend: skip j ≤ i
+                    begin += np.uint64(1)
+                for s in range(begin, end):
                     j = order[s]
-                    if j <= i:
-                        continue
                     dx = minimum_image(xi - xs[s], lx)
                     dy = minimum_image(yi - ys[s], ly)
                     if dx * dx + dy * dy < rc2:
