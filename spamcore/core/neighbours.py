@@ -40,6 +40,12 @@ def _cell_offsets(ncell):
     return np.array([0])
 
 
+@njit(inline="always")
+def _neighbour_cell(cx, cy, ox, oy, ncx, ncy):
+    """Index of the cell at offset (ox, oy) from cell (cx, cy), periodic."""
+    return (cx + ox) % ncx + ncx * ((cy + oy) % ncy)
+
+
 @njit(cache=True)
 def _bin(pos, box, ncx, ncy):
     """Counting sort of particles into ncx × ncy cells: (start, order) CSR arrays."""
@@ -63,34 +69,36 @@ def _bin(pos, box, ncx, ncy):
 
 
 @njit(cache=True)
-def _most_candidates(cells, offx, offy):
+def _most_candidates(cells):
     """The most particles any cell and its neighbours hold: a bound on one particle's pairs."""
     ncx, ncy, _, start, _ = cells
+    offx = _cell_offsets(ncx)
+    offy = _cell_offsets(ncy)
     most = 0
     for cy in range(ncy):
         for cx in range(ncx):
             candidates = 0
             for ox in offx:
                 for oy in offy:
-                    c = (cx + ox) % ncx + ncx * ((cy + oy) % ncy)
+                    c = _neighbour_cell(cx, cy, ox, oy, ncx, ncy)
                     candidates += start[c + 1] - start[c]
             most = max(most, candidates)
     return most
 
 
 @njit(cache=True)
-def _fill_pairs(pos, box, cutoff, cells, xs, ys, ii, jj, first, count):
+def _fill_pairs(pos, box, cutoff, cells, xs, ys, room, ii, jj, first, count):
     """Write the pairs i < j within the cutoff of the particles i = first, first + 1, …
     into ii, jj from entry `count` on; return (count, i): the entries then written and the
-    first particle whose pairs might not fit (N when all did), whose search has not begun.
-    cells = (ncx, ncy, cell, start, order) of `_bin`; xs, ys: the coordinates in cell
-    order, so that a cell's particles are read from consecutive memory."""
+    first particle whose pairs might not fit in `room` more entries (`_most_candidates`;
+    N when all did), whose search has not begun.  cells = (ncx, ncy, cell, start, order) of
+    `_bin`; xs, ys: the coordinates in cell order, so that a cell's particles are read from
+    consecutive memory."""
     ncx, ncy, cell, start, order = cells
     offx = _cell_offsets(ncx)
     offy = _cell_offsets(ncy)
     rc2 = cutoff * cutoff
     lx, ly = box[0], box[1]
-    room = _most_candidates(cells, offx, offy)
     for i in range(first, pos.shape[0]):
         if count + room > ii.size:
             return count, i
@@ -99,7 +107,7 @@ def _fill_pairs(pos, box, cutoff, cells, xs, ys, ii, jj, first, count):
         xi, yi = pos[i, 0], pos[i, 1]
         for ox in offx:
             for oy in offy:
-                c = (cx + ox) % ncx + ncx * ((cy + oy) % ncy)
+                c = _neighbour_cell(cx, cy, ox, oy, ncx, ncy)
                 # unsigned s: indexing needs no test for negative indices (15 % faster)
                 begin, end = np.uint64(start[c]), np.uint64(start[c + 1])
                 while begin < end and order[begin] <= i:  # a cell's j ascend: skip j ≤ i
@@ -138,17 +146,18 @@ def pair_list(positions, box, cutoff):
     ncx = max(1, int(box[0] // cutoff))
     ncy = max(1, int(box[1] // cutoff))
     cell, start, order = _bin(positions, box, ncx, ncy)
+    cells = (ncx, ncy, cell, start, order)
+    room = _most_candidates(cells)
     xs = positions[order, 0].copy()
     ys = positions[order, 1].copy()
     size = int(0.75 * np.pi * cutoff * cutoff * n * n / (box[0] * box[1])) + 64
     ii = np.empty(size, dtype=np.int64)
     jj = np.empty(size, dtype=np.int64)
-    count, done = _fill_pairs(positions, box, cutoff, (ncx, ncy, cell, start, order), xs,
-                              ys, ii, jj, 0, 0)
+    count, done = _fill_pairs(positions, box, cutoff, cells, xs, ys, room, ii, jj, 0, 0)
     while done < n:
         ii, jj = _grown(ii, count), _grown(jj, count)
-        count, done = _fill_pairs(positions, box, cutoff, (ncx, ncy, cell, start, order),
-                                  xs, ys, ii, jj, done, count)
+        count, done = _fill_pairs(positions, box, cutoff, cells, xs, ys, room, ii, jj, done,
+                                  count)
     return ii[:count].copy(), jj[:count].copy()
 
 
