@@ -39,9 +39,9 @@ PASSES = {
     # two minimum images (−, ×, +, floor, ×, −) and |x|²; j and the next i (the end of the
     # run, 8 bytes each) and r_j in, the separation and j (4 bytes in the scratch) out
     "select": ("listed", 15, 16 + 16 + 16 + 4),
-    # (vectorised) |x|², √, q and 1 − q, Lucy's w and w′ (9), 1/r, e; x in, the five rows
-    # of Φ_ρ out (e, w, w′, 1/r)
-    "geometry": ("in range", 18, 16 + 40),
+    # (vectorised) |x|², √, q and 1 − q, Lucy's w and w′ (9), 1/r, e; x in, the three rows
+    # of Φ_ρ (e, w′) and w (into the window's own row, in L1) out
+    "geometry": ("in range", 18, 16 + 32),
     # ρ_i (in a register) and ρ_j; j, w and e_x (the test for r = 0) in, m_j, ρ_j read and
     # written
     "sums": ("in range", 4, 4 + 16 + 8 + 16),
@@ -50,10 +50,10 @@ PASSES = {
     "forces": ("in range", 12, 4 + 24 + 16 + 32),
 }
 # what must come from beyond L2 per pair once the pair list and scratch no longer fit it:
-# for every listed pair the pair list (i, j); for every pair in range the five rows and j
+# for every listed pair the pair list (i, j); for every pair in range the three rows and j
 # the sums pass leaves in the scratch (a window of pairs is selected, computed and summed
-# while in L1), and the three rows and j the force pass reads back
-STREAMED = {"listed": 16, "in range": 40 + 4 + 24 + 4}
+# while in L1), which the force pass reads back
+STREAMED = {"listed": 16, "in range": 24 + 4 + 24 + 4}
 L2 = Path("/sys/devices/system/cpu/cpu0/cache/index2/size")
 
 

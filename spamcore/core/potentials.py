@@ -46,6 +46,7 @@ from spamcore.core.neighbours import minimum_image, pair_list
 TERMS = ("rho", "grad", "curv")  # order of the coefficients and of the energies returned
 POTENTIALS = ("rho", "rho_grad", "rho_curv", "rho_grad_curv")  # the terms switched on
 GEO = 8  # float rows of the per-pair scratch: e_x, e_y, w, w′, 1/r, w′/r, s = w″ − w′/r, s′
+# (w only for a window's pairs, 1/r on only with Φ_∇ρ or Φ_∇∇ρ: see `_geometry_rows`)
 CHUNK_SUMS = 7  # floats per particle of a chunk's own sums and force: ρ, ∇ρ, (A, B), F
 INDEX = 3  # uint32 rows of the scratch: j of each pair; i and the end of its pairs, per run
 WINDOW = 256  # listed pairs selected, then computed, then summed at a time
@@ -174,10 +175,14 @@ def _select_in_range(pos, box, ii, jj, h, geo, pairs, start, runs):
 @njit(inline="always")
 def _geometry_rows(function, h, geo, start, end, every_row):
     """Overwrite the separations x of pairs start:end in geo[0:2] with the rows of GEO of
-    w = function(r, h): e = x/r, w, w′, 1/r and, if every_row (what Φ_∇ρ and Φ_∇∇ρ read),
-    w′/r, s = w″ − w′/r and s′ = w‴ − w″/r + w′/r², so that H v = (w′/r) v + s e (e·v).  A
-    coincident pair (r = 0) gets 1/r = ∞ (see `forces`).  every_row must be a constant
-    where this is inlined (`_pair_geometry`): a loop that tests it stays scalar."""
+    w = function(r, h): e = x/r, w′ and, if every_row (what Φ_∇ρ and Φ_∇∇ρ read), 1/r,
+    w′/r, s = w″ − w′/r and s′ = w‴ − w″/r + w′/r², so that H v = (w′/r) v + s e (e·v);
+    w, which only the window's sums read, goes to geo[2, q − start], the first WINDOW
+    places of its row, reused by every window: it stays in L1 and is not streamed to
+    memory and back (with 1/r left out for Φ_ρ alone, 11 % faster Φ_ρ at 59 904
+    particles, the same bits).  A coincident pair (r = 0) gets 1/r = ∞ (see `forces`).
+    every_row must be a constant where this is inlined (`_pair_geometry`): a loop that
+    tests it stays scalar."""
     for q in range(np.uint64(start), np.uint64(end)):
         x, y = geo[0, q], geo[1, q]
         r = np.sqrt(x * x + y * y)
@@ -187,10 +192,10 @@ def _geometry_rows(function, h, geo, start, end, every_row):
         s = w2 - t
         geo[0, q] = x * ir
         geo[1, q] = y * ir
-        geo[2, q] = w
+        geo[2, q - start] = w  # read by the window's sums only: a row of WINDOW floats
         geo[3, q] = w1
-        geo[4, q] = ir
         if every_row:
+            geo[4, q] = ir
             geo[5, q] = t
             geo[6, q] = s
             geo[7, q] = w3 - s * ir
@@ -223,9 +228,10 @@ def _coincident(ex):
 def _add_window_sums(masses, geo, pairs, start, first_run, runs, with_grad, with_curv, rho,
                      grad, curv):
     """Add the runs first_run:runs of the scratch (their pairs from pair `start` on, with
-    the rows of `_geometry_rows`) to ρ_i and (if with_grad) ∇ρ_i, (if with_curv) the
-    curvatures A_i, B_i, those of i held in registers over its run (10-25 % faster).  A
-    coincident pair (r = 0) adds its density only (see `forces`)."""
+    the rows of `_geometry_rows`: w of pair p at geo[2, p − start]) to ρ_i and (if
+    with_grad) ∇ρ_i, (if with_curv) the curvatures A_i, B_i, those of i held in registers
+    over its run (10-25 % faster).  A coincident pair (r = 0) adds its density only (see
+    `forces`)."""
     q = np.uint64(start)
     for run in range(np.uint64(first_run), np.uint64(runs)):
         i, stop = pairs[1, run], np.uint64(pairs[2, run])
@@ -238,7 +244,7 @@ def _add_window_sums(masses, geo, pairs, start, first_run, runs, with_grad, with
         for p in range(q, stop):
             j = pairs[0, p]
             mj = masses[j]
-            w = geo[2, p]
+            w = geo[2, p - start]
             rho_i += mj * w
             rho[j] += mi * w
             ex, ey = geo[0, p], geo[1, p]
