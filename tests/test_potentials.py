@@ -272,6 +272,19 @@ def test_pairs_beyond_the_range_anywhere_in_the_list_change_no_bit(terms):
 
 
 @pytest.mark.parametrize("compute", [potentials.forces, potentials.serial_forces])
+def test_int64_pair_indices_give_the_forces_of_the_uint32_pair_list(large_scene, compute):
+    """`pair_list` hands out unsigned 32-bit indices (half the bytes to stream); the passes
+    take any integer list, and the same pairs as int64 give the same forces, bit for bit."""
+    start, ii, jj, rho0 = large_scene
+    assert ii.dtype == jj.dtype == np.uint32
+    wide = (start, ii.astype(np.int64), jj.astype(np.int64), rho0)
+    force, energies = _forces(large_scene, (1.0, 0.5, 0.3), compute)
+    wide_force, wide_energies = _forces(wide, (1.0, 0.5, 0.3), compute)
+    assert np.array_equal(wide_force, force)
+    assert np.array_equal(wide_energies, energies)
+
+
+@pytest.mark.parametrize("compute", [potentials.forces, potentials.serial_forces])
 def test_a_pair_list_in_any_order_and_orientation_gives_the_same_forces(large_scene, compute):
     """The passes hold the sums and force of i in registers over a run of pairs of one i;
     the pairs shuffled and half of them turned round (j, i), so that most runs are one
