@@ -37,8 +37,9 @@ OUT = Path("results/benchmarks")
 # range here), which is not counted per pair
 PASSES = {
     # two minimum images (−, ×, +, floor, ×, −) and |x|²; j and the next i (the end of the
-    # run, 8 bytes each) and r_j in, the separation and j (4 bytes in the scratch) out
-    "select": ("listed", 15, 16 + 16 + 16 + 4),
+    # run, 4 bytes each: `pair_list`'s indices are uint32) and r_j in, the separation and j
+    # (4 bytes in the scratch) out
+    "select": ("listed", 15, 8 + 16 + 16 + 4),
     # (vectorised) |x|², √, q and 1 − q, Lucy's w and w′ (9), 1/r, e; x in, the three rows
     # of Φ_ρ (e, w′) and w (into the window's own row, in L1) out
     "geometry": ("in range", 18, 16 + 32),
@@ -53,7 +54,7 @@ PASSES = {
 # for every listed pair the pair list (i, j); for every pair in range the three rows and j
 # the sums pass leaves in the scratch (a window of pairs is selected, computed and summed
 # while in L1), which the force pass reads back
-STREAMED = {"listed": 16, "in range": 24 + 4 + 24 + 4}
+STREAMED = {"listed": 8, "in range": 24 + 4 + 24 + 4}
 L2 = Path("/sys/devices/system/cpu/cpu0/cache/index2/size")
 
 
@@ -147,8 +148,9 @@ def rows(ceilings):
             "l1_gbytes": loaded / ns, "l1_fraction": loaded / ns / ceilings["l1_gbytes"],
             "streamed_gbytes": streamed / ns,
             "memory_fraction": streamed / ns / ceilings["memory_gbytes"],
-            # the pair list and the scratch (GEO float and INDEX uint32 rows per listed pair)
-            "beyond_l2": listed * (16 + 8 * potentials.GEO + 4 * potentials.INDEX) > l2_bytes(),
+            # the pair list (two uint32) and the scratch (GEO float and INDEX uint32 rows per
+            # listed pair)
+            "beyond_l2": listed * (8 + 8 * potentials.GEO + 4 * potentials.INDEX) > l2_bytes(),
         })
         print(out[-1])
     return out
