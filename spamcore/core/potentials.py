@@ -46,7 +46,7 @@ from spamcore.core.neighbours import minimum_image, pair_list
 TERMS = ("rho", "grad", "curv")  # order of the coefficients and of the energies returned
 POTENTIALS = ("rho", "rho_grad", "rho_curv", "rho_grad_curv")  # the terms switched on
 GEO = 8  # float rows of the per-pair scratch: e_x, e_y, w, w′, 1/r, w′/r, s = w″ − w′/r, s′
-# (w only for a window's pairs, 1/r on only with Φ_∇ρ or Φ_∇∇ρ: see `_geometry_rows`)
+# (w kept for one window's pairs only, 1/r written only with Φ_∇ρ or Φ_∇∇ρ: `_geometry_rows`)
 CHUNK_SUMS = 7  # floats per particle of a chunk's own sums and force: ρ, ∇ρ, (A, B), F
 INDEX = 3  # uint32 rows of the scratch: j of each pair; i and the end of its pairs, per run
 WINDOW = 256  # listed pairs selected, then computed, then summed at a time
