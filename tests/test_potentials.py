@@ -95,12 +95,14 @@ def test_perfect_lattice_has_no_force(lattice):
 
 @pytest.mark.parametrize("terms", list(COEFFS))
 def test_a_minimisers_objective_is_the_energy_and_minus_the_forces_bit_for_bit(terms):
-    """`objective` (one call per evaluation) returns what a minimiser made from
-    `energy_and_forces` got: the terms' energies added in order, and −F flat."""
+    """`fresh_energy_and_gradient` (one call per evaluation) returns what a minimiser made
+    from `energy_and_forces` got: the terms' energies added in order, and −F flat."""
     s = _system("triangular", 2.7, rms=0.2)
     pot = dynamics.DensityPotential("smooth", 2.7, COEFFS[terms], rho0=1.0)
     energies, force = pot.energy_and_forces(s.positions, s.box, s.masses)
-    energy, gradient = pot.objective(s.box, s.masses)(s.positions.ravel())
+    energy, gradient = potentials.fresh_energy_and_gradient(
+        s.positions.ravel(), s.box, s.masses, kernels.kernel("smooth").id, 2.7,
+        COEFFS[terms].array(), 1.0)
     assert energy == sum(energies.values())
     np.testing.assert_array_equal(gradient, -force.ravel())
 
@@ -111,7 +113,7 @@ def test_box_shorter_than_2h_is_refused():
     with pytest.raises(ValueError, match="shorter than 2h"):
         pot.energy_and_forces(s.positions, s.box, s.masses)
     with pytest.raises(ValueError, match="shorter than 2h"):
-        pot.objective(s.box, s.masses)
+        pot.relaxed(s.positions, s.box, s.masses, 1e-7, 10)
     with pytest.raises(ValueError, match="shorter than 2h"):
         dynamics.simulate(s, pot, "rk4", 0.05, 10, 10)
 

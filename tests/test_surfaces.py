@@ -203,31 +203,3 @@ def test_joined_sweeps_read_from_files_keep_every_kernel_name(tmp_path):
         sweeps.append(io.load_dataset(tmp_path / f"{k}.nc"))
     io.write_dataset(surfaces.join_kernels(sweeps), tmp_path / "joined.nc")
     assert list(io.load_dataset(tmp_path / "joined.nc").kernel.values) == ["m4", "wendland_c6"]
-
-
-@pytest.mark.parametrize("limits", [{}, {"max_iterations": 7}, {"max_evaluations": 25}])
-def test_lbfgsb_takes_scipys_steps_bit_for_bit(limits):
-    """`surfaces.lbfgsb` drives scipy's L-BFGS-B step itself: from a displaced slab it ends
-    where scipy.optimize.minimize does, with as many evaluations — converged, or stopped
-    by the iteration or evaluation limit."""
-    from scipy.optimize import minimize
-
-    pos, box, masses, potential = _slab(cells=(6, 4), a_grad=0.3)
-    start = (pos + system.random_displacements(len(pos), 0.05, 2)).ravel()
-    calls = []
-
-    def fun(x):
-        calls.append(x.copy())
-        energies, force = potential.energy_and_forces(x.reshape(pos.shape), box, masses)
-        return sum(energies.values()), -force.ravel()
-
-    options = {"gtol": 1e-7, "ftol": 0.0, "maxcor": 30, "maxls": 20,
-               "maxiter": limits.get("max_iterations", 20000),
-               "maxfun": limits.get("max_evaluations", 15000)}
-    reference = minimize(fun, start, jac=True, method="L-BFGS-B", options=options).x
-    scipy_calls, calls[:] = len(calls), []
-    x = surfaces.lbfgsb(fun, start, 1e-7, options["maxiter"],
-                        max_evaluations=options["maxfun"])
-    np.testing.assert_array_equal(x, reference)
-    assert len(calls) == scipy_calls
-    assert (scipy_calls > 100) == (not limits)

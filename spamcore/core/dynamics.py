@@ -12,7 +12,7 @@ from functools import cached_property
 
 import numpy as np
 
-from spamcore.core import analysis, integrators, kernels, neighbours, potentials
+from spamcore.core import analysis, integrators, kernels, neighbours, potentials, relaxation
 from spamcore.core.potentials import Coefficients
 
 E_FLOOR = 1e-12  # energy scale below which a run's |E0| does not set the blow-up limit
@@ -46,12 +46,15 @@ class DensityPotential:
         energies = potentials.fresh_forces(pos, *self._numba_arguments(box, masses), force)
         return dict(zip(potentials.TERMS, energies, strict=True)), force
 
-    def objective(self, box, masses):
-        """f(x) → (Φ, ∂Φ/∂x) at flat positions x (2N,) in a fixed box, the terms' energies
-        added in order: a minimiser's objective (`potentials.fresh_energy_and_gradient`),
-        its box checked once rather than at every evaluation."""
-        args = self._numba_arguments(box, masses)
-        return lambda x: potentials.fresh_energy_and_gradient(x, *args)
+    def relaxed(self, positions, box, masses, gtol, max_iterations):
+        """Positions (N, 2) at the end of L-BFGS-B's unconstrained path on Φ from `positions`
+        in a fixed box (`relaxation.lbfgs`, memory `relaxation.MEMORY`), stopped when the
+        largest force component is at most gtol or after max_iterations iterations."""
+        x0 = np.array(positions, dtype=np.float64).ravel()
+        x = relaxation.lbfgs(x0, *self._numba_arguments(box, masses), float(gtol),
+                             int(max_iterations), relaxation.MEMORY,
+                             relaxation.SEARCH_EVALUATIONS, relaxation.MAX_EVALUATIONS)[0]
+        return x.reshape(np.shape(positions))
 
     def _numba_arguments(self, box, masses):
         """(box, masses, kernel id, h, coefficients, ρ0) as the numba code takes them after

@@ -3,9 +3,10 @@
 The slab fills `cells` of a lattice and a periodic box taller than the slab by `gap`
 (gap ≥ h, so no particle sees the periodic image of the other surface).  Its target
 density ρ0 is the bulk site density of the perfect lattice, so the bulk is stress-free and
-only the surface rows cost energy.  Relaxation: scipy's L-BFGS-B (`lbfgsb`) on the analytic
-energy and forces (the same cell list and numba kernels as the MD), stopped when the largest force
-component falls below `ftol`.  The surface energy per unit length of one surface is
+only the surface rows cost energy.  Relaxation: L-BFGS-B's unconstrained path in numba
+(`spamcore.core.relaxation`) on the analytic energy and forces (the same cell list and numba
+kernels as the MD), stopped when the largest force component falls below `ftol`.  The surface
+energy per unit length of one surface is
 
     γ = (E_slab − N e_bulk) / (2 L_x),   e_bulk = energy per particle of the periodic lattice.
 
@@ -19,7 +20,6 @@ pressure inside, from the bulk equation of state, is Δp = γ/R.
 
 import numpy as np
 import xarray as xr
-from scipy.optimize._lbfgsb import setulb  # L-BFGS-B's step, see `lbfgsb`
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import ConvexHull
@@ -82,55 +82,12 @@ def energy_per_particle(lattice, potential, mass=1.0):
 
 
 def relax(positions, box, masses, potential, ftol=1e-9, max_iterations=20000):
-    """(relaxed positions, energy, largest force component) by L-BFGS-B on Φ and −F."""
-    shape = positions.shape
-    x = lbfgsb(potential.objective(box, masses), positions.ravel(), ftol, max_iterations)
+    """(relaxed positions, energy, largest force component) by L-BFGS on Φ and −F
+    (`DensityPotential.relaxed`)."""
+    x = potential.relaxed(positions, box, masses, ftol, max_iterations)
     # evaluated afresh: after a failed line search the last f may belong to a rejected trial
-    energies, force = potential.energy_and_forces(x.reshape(shape), box, masses)
-    return x.reshape(shape), sum(energies.values()), float(np.abs(force).max())
-
-
-def lbfgsb(fun, x0, gtol, max_iterations, *, maxcor=30, maxls=20, max_evaluations=15000):
-    """x at the end of scipy's L-BFGS-B from x0 on (f, ∇f) = fun(x), stopped when the largest
-    gradient component is at most gtol (no test on f), after max_iterations iterations, or
-    once the iteration that passes max_evaluations evaluations is complete.
-
-    The loop of `scipy.optimize.minimize(fun, x0, jac=True, method="L-BFGS-B", options=
-    {"gtol": gtol, "ftol": 0.0, "maxiter": max_iterations, "maxcor": maxcor, "maxls": maxls,
-    "maxfun": max_evaluations})` calling its `setulb` directly: the same calls with the same
-    numbers, so the same x bit for bit (a test compares them), without the wrapper that
-    caches and counts each evaluation — 15 % of a slab's relaxation time.  fun must leave
-    its argument as it is (the last x evaluated is kept to compare with the next).
-    """
-    n, m = x0.size, maxcor
-    x = np.array(x0, dtype=np.float64)
-    f, g = fun(x.copy())  # scipy evaluates x0 once before its loop, and counts it
-    evaluations, iterations = 1, 0
-    evaluated = x.copy()
-    lower, upper, bounded = np.zeros(n), np.zeros(n), np.zeros(n, dtype=np.int32)  # none
-    wa = np.zeros(2 * m * n + 5 * n + 11 * m * m + 8 * m, dtype=np.float64)
-    iwa = np.zeros(3 * n, dtype=np.int32)
-    task, ln_task = np.zeros(2, dtype=np.int32), np.zeros(2, dtype=np.int32)
-    lsave, isave = np.zeros(4, dtype=np.int32), np.zeros(44, dtype=np.int32)
-    dsave = np.zeros(29, dtype=np.float64)
-    f_now, g_now = np.array(0.0), np.zeros(n)
-    while True:
-        setulb(m, x, lower, upper, bounded, f_now, g_now, 0.0, gtol, wa, iwa, task, lsave,
-               isave, dsave, maxls, ln_task)
-        if task[0] == 3:  # f and ∇f at x wanted
-            if not (x[0] == evaluated[0] and np.array_equal(x, evaluated)):  # cheap test first
-                evaluated = x.copy()
-                f, g = fun(evaluated)
-                evaluations += 1
-            f_now, g_now = f, np.array(g, dtype=np.float64)  # a copy, as scipy's
-        elif task[0] == 1:  # a new iteration
-            iterations += 1
-            if iterations >= max_iterations:  # stop (5), on the iteration limit (504)
-                task[0], task[1] = 5, 504
-            elif evaluations > max_evaluations:  # or on the evaluation limit (502)
-                task[0], task[1] = 5, 502
-        else:
-            return x
+    energies, force = potential.energy_and_forces(x, box, masses)
+    return x, sum(energies.values()), float(np.abs(force).max())
 
 
 def slab_cells(lattice, h, thickness):
