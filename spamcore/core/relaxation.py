@@ -21,7 +21,7 @@ options={"gtol": gtol, "ftol": 0.0, "maxcor": m, "maxls": maxls, "maxiter": …,
 
 The same arithmetic in another order (the two-loop recursion, sums in loop order rather than
 BLAS's) makes the path the same to round-off, not bit for bit; the whole loop runs in numba,
-where scipy's step cost twice the forces of a 120-particle slab.
+where scipy's step cost 1.5 times the forces of a 120-particle slab (46 µs a call).
 """
 
 import numpy as np
