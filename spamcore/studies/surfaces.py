@@ -85,7 +85,7 @@ def relax(positions, box, masses, potential, ftol=1e-9, max_iterations=20000):
     """(relaxed positions, energy, largest force component) by L-BFGS on Φ and −F
     (`DensityPotential.relaxed`)."""
     x = potential.relaxed(positions, box, masses, ftol, max_iterations)
-    # evaluated afresh: after a failed line search the last f may belong to a rejected trial
+    # evaluated afresh for the forces (the minimiser returns x and Φ, not −∂Φ/∂x)
     energies, force = potential.energy_and_forces(x, box, masses)
     return x, sum(energies.values()), float(np.abs(force).max())
 
