@@ -36,12 +36,9 @@ EPSILON = 2.220446049250313e-16  # float64's machine epsilon, as L-BFGS-B's
 STEP_MAX = 1e10  # the largest step of a line search
 SEARCH_FTOL, SEARCH_GTOL, SEARCH_XTOL = 1e-3, 0.9, 0.1  # dcsrch's tolerances in L-BFGS-B
 EXTRAPOLATE_LOW, EXTRAPOLATE_HIGH = 1.1, 4.0  # dcsrch's bounds of an extrapolated step
+# how a run ended: max |g| ≤ gtol; an iteration lowered Φ by nothing; the iteration limit;
+# past the evaluation limit; no step along the steepest descent satisfied the line search
 CONVERGED, NO_DECREASE, ITERATION_LIMIT, EVALUATION_LIMIT, SEARCH_FAILED = range(5)
-STATUS = {CONVERGED: "largest gradient component at most gtol",
-          NO_DECREASE: "an iteration lowered the energy by nothing",
-          ITERATION_LIMIT: "iteration limit reached",
-          EVALUATION_LIMIT: "evaluation limit passed",
-          SEARCH_FAILED: "no step along the steepest descent satisfied the line search"}
 
 
 @njit(cache=True)
@@ -149,6 +146,13 @@ SEARCH_STATE = 15
 
 
 @njit(cache=True)
+def _stalled(brackt, stp, stmin, stmax):
+    """dcsrch's test that no better step can be found in the bracket [stmin, stmax]: stp on
+    or beyond its ends (rounding errors), or the bracket narrower than xtol of its end."""
+    return brackt and (stp <= stmin or stp >= stmax or stmax - stmin <= SEARCH_XTOL * stmax)
+
+
+@njit(cache=True)
 def search_start(f0, g0, stp, state):
     """Start dcsrch's search at the step stp from f(0) = f0 and f′(0) = g0 < 0: fills state
     (SEARCH_STATE floats)."""
@@ -171,7 +175,7 @@ def search_next(f, g, stp, state):
     ftest = state[F0] + stp * gtest
     if state[STAGE] == 1.0 and f <= ftest and g >= 0.0:
         state[STAGE] = 2.0
-    if brackt and (stp <= stmin or stp >= stmax or stmax - stmin <= SEARCH_XTOL * stmax):
+    if _stalled(brackt, stp, stmin, stmax):
         return stp, True
     if (stp == STEP_MAX and f <= ftest and g <= gtest) or (
             stp == 0.0 and (f > ftest or g >= gtest)):
@@ -197,7 +201,7 @@ def search_next(f, g, stp, state):
         stmin = stp + EXTRAPOLATE_LOW * (stp - stx)
         stmax = stp + EXTRAPOLATE_HIGH * (stp - stx)
     stp = min(max(stp, 0.0), STEP_MAX)
-    if brackt and (stp <= stmin or stp >= stmax or stmax - stmin <= SEARCH_XTOL * stmax):
+    if _stalled(brackt, stp, stmin, stmax):
         stp = stx
     state[STX], state[FX], state[GX], state[STY], state[FY], state[GY] = stx, fx, gx, sty, fy, gy
     state[STMIN], state[STMAX], state[BRACKETED] = stmin, stmax, 1.0 if brackt else 0.0
@@ -208,10 +212,11 @@ def search_next(f, g, stp, state):
 def lbfgs(x0, box, masses, kid, h, coeffs, rho0, gtol, max_iterations, maxcor, maxls,
           max_evaluations):
     """(x, Φ(x), status, iterations, evaluations) of L-BFGS-B's unconstrained path on Φ at
-    the flat positions x (see the module docstring; status one of `STATUS`)."""
+    the flat positions x (see the module docstring; status CONVERGED, NO_DECREASE,
+    ITERATION_LIMIT, EVALUATION_LIMIT or SEARCH_FAILED)."""
     n = x0.size
     x = x0.copy()
-    f, g = potentials.fresh_energy_and_gradient(x.copy(), box, masses, kid, h, coeffs, rho0)
+    f, g = potentials.fresh_energy_and_gradient(x, box, masses, kid, h, coeffs, rho0)
     evaluated = x.copy()
     evaluations, iterations = 1, 0
     s_mem, y_mem = np.zeros((maxcor, n)), np.zeros((maxcor, n))
@@ -244,8 +249,8 @@ def lbfgs(x0, box, masses, kid, h, coeffs, rho0, gtol, max_iterations, maxcor, m
                     x[i] = stp * d[i] + t[i]
             if not (x[0] == evaluated[0] and np.array_equal(x, evaluated)):
                 evaluated = x.copy()
-                f, g = potentials.fresh_energy_and_gradient(evaluated.copy(), box, masses,
-                                                              kid, h, coeffs, rho0)
+                f, g = potentials.fresh_energy_and_gradient(evaluated, box, masses, kid, h,
+                                                              coeffs, rho0)
                 evaluations += 1
             gd = np.dot(g, d)
             stp, done = search_next(f, gd, stp, state)
