@@ -175,7 +175,10 @@ def test_the_first_chunk_adds_its_densities_as_the_serial_passes_do(large_scene)
     assert first < potentials.PARALLEL_PAIRS  # its own density takes the serial passes
     args = (start.positions, start.box, start.masses)
     kid = kernels.kernel("m4").id
-    parallel = potentials.density(*args, ii, jj, kid, 3.0)
+    work = potentials.pair_workspace(ii.size, len(start.masses))
+    potentials.forces(*args, ii, jj, kid, 3.0, np.array([1.0, 0.0, 0.0]), 1.0,
+                      np.empty_like(start.positions), work)
+    parallel = work[3]  # ρ_i of the parallel passes, kept in the workspace
     serial = potentials.density(*args, ii[:first], jj[:first], kid, 3.0)
     alone = np.ones(len(start.masses), dtype=bool)
     alone[ii[first:]] = alone[jj[first:]] = False

@@ -71,6 +71,15 @@ def _needs_rebuild(pos, vel, ref, box, dt, skin):
 
 
 @njit(cache=True)
+def _copy(target, source):
+    """target[:] = source for (N, 2) arrays, as a loop: the slice assignment's shape check
+    and its error message took seconds to compile."""
+    for k in range(target.shape[0]):
+        for d in range(2):
+            target[k, d] = source[k, d]
+
+
+@njit(cache=True)
 def _kick(vel, force, inv_m, c):
     """v += c F/m, in place, without the temporary arrays of the array expression (which,
     at 12 288 particles, are fresh pages each step: 7–11 % of a velocity-Verlet step)."""
@@ -96,7 +105,7 @@ def _kinetic_energy(masses, vel):
     return 0.5 * total
 
 
-@njit(cache=True)
+@njit(inline="always")
 def _rk4_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h, coeffs, rho0, scratch, work):
     """One RK4 step; on entry `force` is F(q), on exit F(q_new). Returns the energies at q_new.
 
@@ -104,12 +113,10 @@ def _rk4_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h, coeffs, r
     """
     n = pos.shape[0]
     q0, v0, dq, dv, vs = work[0], work[1], work[2], work[3], work[4]
-    q0[:] = pos
-    v0[:] = vel
-    dq[:] = vel
-    vs[:] = vel  # v of the previous stage
     for k in range(n):
         for d in range(2):
+            q0[k, d] = pos[k, d]
+            v0[k, d] = dq[k, d] = vs[k, d] = vel[k, d]  # vs: v of the previous stage
             dv[k, d] = force[k, d] * inv_m[k, 0]
     for frac, weight in ((0.5, 2.0), (0.5, 2.0), (1.0, 1.0)):  # stages 2, 3, 4
         for k in range(n):
@@ -128,7 +135,7 @@ def _rk4_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h, coeffs, r
     return potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, scratch)
 
 
-@njit(cache=True)
+@njit(inline="always")
 def _verlet_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h, coeffs, rho0, scratch):
     """One velocity-Verlet step; `force` is F(q) on entry and F(q_new) on exit."""
     _kick(vel, force, inv_m, 0.5 * dt)
@@ -138,19 +145,19 @@ def _verlet_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h, coeffs
     return energies
 
 
-@njit(cache=True)
+@njit(inline="always")
 def _rk2_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h, coeffs, rho0, scratch, work):
     """One midpoint-RK2 step; `force` is F(q) on entry and F(q_new) on exit.
 
     work: scratch (5, N, 2); rows 0 and 1 hold q and v_½.
     """
     q0, vhalf = work[0], work[1]
-    q0[:] = pos
-    vhalf[:] = vel
+    _copy(q0, pos)
+    _copy(vhalf, vel)
     _kick(vhalf, force, inv_m, 0.5 * dt)
     _drift(pos, vel, 0.5 * dt)
     potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, scratch)
-    pos[:] = q0
+    _copy(pos, q0)
     _drift(pos, vhalf, dt)
     _kick(vel, force, inv_m, dt)
     return potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, scratch)
@@ -166,7 +173,8 @@ def advance(pos, vel, force, masses, box, kid, h, coeffs, rho0, integrator, dt, 
     e_floor)); the run stops at the first step that fails.
     """
     inv_m = np.empty((masses.size, 1))
-    inv_m[:, 0] = 1.0 / masses
+    for k in range(masses.size):  # a loop: the array expression's shape check is slow to compile
+        inv_m[k, 0] = 1.0 / masses[k]
     energies = (0.0, 0.0, 0.0)
     kinetic = 0.0
     rebuilds = 0
@@ -177,7 +185,7 @@ def advance(pos, vel, force, masses, box, kid, h, coeffs, rho0, integrator, dt, 
     for step in range(nsteps):
         if _needs_rebuild(pos, vel, ref, box, dt, skin):
             ii, jj = pair_list(pos, box, h + skin)
-            ref[:] = pos
+            _copy(ref, pos)
             rebuilds += 1
             scratch = potentials.pair_workspace(ii.size, masses.size)
         if integrator == RK4:

@@ -127,7 +127,8 @@ def _fill_pairs(pos, box, cutoff, cells, xs, ys, room, ii, jj, first, count):
 def _grown(pairs, count):
     """A twice as long array holding the first `count` entries of `pairs`."""
     out = np.empty(2 * pairs.size, dtype=pairs.dtype)
-    out[:count] = pairs[:count]
+    for k in range(count):  # a loop: the slice copy's shape check took 2.5 s to compile
+        out[k] = pairs[k]
     return out
 
 
@@ -155,7 +156,8 @@ def pair_list(positions, box, cutoff):
     size = int(0.75 * np.pi * cutoff * cutoff * n * n / (box[0] * box[1])) + 64
     ii = np.empty(size, dtype=np.uint32)
     jj = np.empty(size, dtype=np.uint32)
-    count, done = _fill_pairs(positions, box, cutoff, cells, xs, ys, room, ii, jj, 0, 0)
+    count, done = _fill_pairs(positions, box, cutoff, cells, xs, ys, room, ii, jj, np.int64(0),
+                              np.int64(0))  # int64, not the literal 0: compiled once, not twice
     while done < n:
         ii, jj = _grown(ii, count), _grown(jj, count)
         count, done = _fill_pairs(positions, box, cutoff, cells, xs, ys, room, ii, jj, done,

@@ -343,6 +343,16 @@ def _add_pair_forces(masses, coeffs, drho, grad, curv, geo, pairs, runs, force):
 
 
 @njit(cache=True)
+def _add_into(total, part):
+    """total += part, element by element in memory order (C-contiguous arrays of one shape):
+    the array expression's broadcasting check and its error message took seconds to
+    compile."""
+    t, p = total.reshape(total.size), part.reshape(part.size)
+    for k in range(t.size):
+        t[k] += p[k]
+
+
+@njit(cache=True)
 def _chunk_bounds(npairs):
     """Pair index bounds of the CHUNKS chunks (CHUNKS + 1 values, as even as can be)."""
     return (np.arange(CHUNKS + 1) * npairs) // CHUNKS
@@ -387,11 +397,11 @@ def _chunked_pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad, with_c
     total_rho, total_grad, total_curv = work[3], work[5], work[6]
     for c in range(1, CHUNKS):
         rho, grad, curv, _ = _chunk_sums(work, c, n)
-        total_rho += rho
+        _add_into(total_rho, rho)
         if with_grad:
-            total_grad += grad
+            _add_into(total_grad, grad)
         if with_curv:
-            total_curv += curv
+            _add_into(total_curv, curv)
     return total_rho, total_grad, total_curv
 
 
@@ -407,29 +417,18 @@ def _chunked_pair_forces(npairs, masses, coeffs, drho, grad, curv, work, force):
         geo, pairs = _chunk_scratch(work, bounds[c], bounds[c + 1])
         _add_pair_forces(masses, coeffs, drho, grad, curv, geo, pairs, work[2][c], part)
     for c in range(1, CHUNKS):
-        force += _chunk_sums(work, c, masses.size)[3]
+        _add_into(force, _chunk_sums(work, c, masses.size)[3])
 
 
-@njit(cache=True)
+@njit(inline="always")
 def _serial_pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad, with_curv):
     """`_add_pair_sums` over every pair in one pass, from ρ_i = m_i w(0), into the
     workspace's ρ_i, ∇ρ_i and (A_i, B_i); the number of runs goes to work[2][0]."""
     rho, grad, curv = _initial_sums(masses, kid, h, work)
-    geo, pairs = _chunk_scratch(work, 0, ii.size)
+    geo, pairs = _chunk_scratch(work, np.int64(0), ii.size)  # not the literal 0: compiled once
     work[2][0] = _add_pair_sums(pos, box, masses, ii, jj, kid, h, geo, pairs, with_grad,
                                 with_curv, rho, grad, curv)
     return rho, grad, curv
-
-
-@njit(cache=True)
-def _pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad, with_curv):
-    """ρ_i and (if with_grad) ∇ρ_i, (if with_curv) the curvatures A_i, B_i, in one pass
-    over the pairs (`_add_pair_sums`); from PARALLEL_PAIRS pairs on, in CHUNKS chunks that
-    run in parallel."""
-    if ii.size >= PARALLEL_PAIRS:
-        return _chunked_pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad,
-                                  with_curv)
-    return _serial_pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad, with_curv)
 
 
 @njit(cache=True)
@@ -492,7 +491,7 @@ def serial_forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, work):
                                         coeffs[1] != 0.0, coeffs[2] != 0.0)
     drho = _density_excess(rho, rho0, work)
     force[:] = 0.0
-    geo, pairs = _chunk_scratch(work, 0, ii.size)
+    geo, pairs = _chunk_scratch(work, np.int64(0), ii.size)
     _add_pair_forces(masses, coeffs, drho, grad, curv, geo, pairs, work[2][0], force)
     return _energies(coeffs, drho, grad, curv)
 
@@ -521,6 +520,10 @@ def fresh_energy_and_gradient(x, box, masses, kid, h, coeffs, rho0):
 
 @njit(cache=True)
 def density(pos, box, masses, ii, jj, kid, h):
-    """Site densities ρ_i = Σ_j m_j w(r_ij), self term included."""
-    return _pair_sums(pos, box, masses, ii, jj, kid, h, pair_workspace(ii.size, masses.size),
-                      False, False)[0].copy()
+    """Site densities ρ_i = Σ_j m_j w(r_ij), self term included, by the serial sums pass of
+    `serial_forces` (the same compiled code: a bool, not the literal False, switches the
+    other sums off).  Serial, as `fresh_forces`: compiled against the cached parallel passes,
+    it segfaulted when loaded from the cache (numba issue 8578; a test runs that sequence)."""
+    off = np.bool_(False)
+    return _serial_pair_sums(pos, box, masses, ii, jj, kid, h,
+                             pair_workspace(ii.size, masses.size), off, off)[0].copy()
