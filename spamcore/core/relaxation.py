@@ -53,6 +53,22 @@ def _largest_component(g):
 
 
 @njit(cache=True)
+def _copy(target, source):
+    """target[:] = source, as a loop: the slice assignment's shape check and its error
+    message took seconds to compile (as do the array expressions this module writes as
+    loops)."""
+    for i in range(target.size):
+        target[i] = source[i]
+
+
+@njit(cache=True)
+def _add_scaled(q, c, v):
+    """q += c v, in place."""
+    for i in range(q.size):
+        q[i] += c * v[i]
+
+
+@njit(cache=True)
 def _direction(g, x, s_mem, y_mem, sy, head, col, theta, z, d):
     """z = x − H g (two-loop recursion over the col pairs from slot head on) and the search
     direction d = z − x, as L-BFGS-B forms it; z = x − g with no pairs (θ = 1)."""
@@ -62,12 +78,13 @@ def _direction(g, x, s_mem, y_mem, sy, head, col, theta, z, d):
     for k in range(col - 1, -1, -1):  # newest first
         slot = (head + k) % m
         alpha[k] = np.dot(s_mem[slot], q) / sy[slot]
-        q -= alpha[k] * y_mem[slot]
-    q /= theta
+        _add_scaled(q, -alpha[k], y_mem[slot])  # q − α y, bit for bit
+    for i in range(q.size):
+        q[i] /= theta
     for k in range(col):  # oldest first
         slot = (head + k) % m
         beta = np.dot(y_mem[slot], q) / sy[slot]
-        q += (alpha[k] - beta) * s_mem[slot]
+        _add_scaled(q, alpha[k] - beta, s_mem[slot])
     for i in range(x.size):
         z[i] = x[i] - q[i]
         d[i] = z[i] - x[i]
@@ -221,8 +238,9 @@ def lbfgs(x0, box, masses, kid, h, coeffs, rho0, gtol, max_iterations, maxcor, m
     evaluations, iterations = 1, 0
     s_mem, y_mem = np.zeros((maxcor, n)), np.zeros((maxcor, n))
     sy = np.zeros(maxcor)
-    head, col, tail, updates, theta = 0, 0, 0, 0, 1.0
-    z, d, t = np.empty(n), np.empty(n), np.empty(n)
+    # int64, not the literal 0: with it, _direction compiled a second time, for Literal[int](0)
+    head, col, tail, updates, theta = np.int64(0), np.int64(0), 0, 0, 1.0
+    z, d, t, y = np.empty(n), np.empty(n), np.empty(n), np.empty(n)
     state = np.empty(SEARCH_STATE)
     if _largest_component(g) <= gtol:
         return x, f, CONVERGED, iterations, evaluations
@@ -230,7 +248,7 @@ def lbfgs(x0, box, masses, kid, h, coeffs, rho0, gtol, max_iterations, maxcor, m
         _direction(g, x, s_mem, y_mem, sy, head, col, theta, z, d)
         dnorm = np.sqrt(np.dot(d, d))
         stp = min(1.0 / dnorm, STEP_MAX) if iterations == 0 else 1.0
-        t[:] = x
+        _copy(t, x)
         g_old, f_old = g, f
         gd = np.dot(g, d)
         gd_old = gd
@@ -243,7 +261,7 @@ def lbfgs(x0, box, masses, kid, h, coeffs, rho0, gtol, max_iterations, maxcor, m
                 break
             trials += 1
             if stp == 1.0:
-                x[:] = z
+                _copy(x, z)
             else:
                 for i in range(n):
                     x[i] = stp * d[i] + t[i]
@@ -257,7 +275,7 @@ def lbfgs(x0, box, masses, kid, h, coeffs, rho0, gtol, max_iterations, maxcor, m
             if done:
                 break
         if failed:
-            x[:] = t
+            _copy(x, t)
             f, g = f_old, g_old
             if col == 0:
                 return x, f, SEARCH_FAILED, iterations, evaluations
@@ -272,12 +290,14 @@ def lbfgs(x0, box, masses, kid, h, coeffs, rho0, gtol, max_iterations, maxcor, m
             return x, f, CONVERGED, iterations, evaluations
         if f_old - f <= 0.0:
             return x, f, NO_DECREASE, iterations, evaluations
-        y = g - g_old
+        for i in range(n):
+            y[i] = g[i] - g_old[i]
         if stp == 1.0:
             dr, ddum = gd - gd_old, -gd_old
         else:
             dr = (gd - gd_old) * stp
-            d *= stp
+            for i in range(n):
+                d[i] *= stp
             ddum = -gd_old * stp
         if dr <= EPSILON * ddum:
             continue  # skip the update: s·y too small
@@ -288,7 +308,7 @@ def lbfgs(x0, box, masses, kid, h, coeffs, rho0, gtol, max_iterations, maxcor, m
         else:
             tail = (tail + 1) % maxcor
             head = (head + 1) % maxcor
-        s_mem[tail] = d
-        y_mem[tail] = y
+        _copy(s_mem[tail], d)
+        _copy(y_mem[tail], y)
         sy[tail] = dr
         theta = np.dot(y, y) / dr
