@@ -169,8 +169,24 @@ def test_surface_tension_claims_fail_on_a_tension_without_the_gradient():
 def test_laplace_claim_compares_the_fitted_surface_stress_with_gamma(stress, status):
     r = np.array([10.0, 15.0, 20.0])
     ds = xr.Dataset({"radius": ("disc", r), "pressure_jump": ("disc", stress * 0.02 / r),
-                     "laplace_pressure": ("disc", 0.02 / r), "laplace_surface_energy": 0.02})
-    assert surface_claims.laplace_claim(ds).status == status
+                     "laplace_pressure": ("disc", 0.02 / r), "laplace_surface_energy": 0.02,
+                     "laplace_residual_force": ("disc", [1e-10, 2e-10, 3e-5])})
+    claim = surface_claims.laplace_claim(ds)
+    assert claim.status == status
+    assert list(claim.measured["residual force"]) == [1e-10, 2e-10, 3e-5]
+
+
+def test_a_laplace_disc_reports_the_force_its_relaxation_leaves():
+    """The residual force is the largest force component that the disc's relaxation leaves
+    (`relax`'s): small, not zero, for a small disc that relaxes fully."""
+    potential = surfaces.bulk_potential("triangular", "smooth", 3.0, 1.0)
+    slope = surfaces.density_slope("triangular", "smooth", 3.0)
+    args = ("triangular", 5.0, 8.0, potential, slope)
+    r, dp, residual = surfaces.laplace_pressure(*args)
+    pos, box = surfaces.disc("triangular", 5.0, 8.0)
+    assert residual == surfaces.relax(pos, box, np.ones(len(pos)), potential)[2]
+    assert 0.0 < residual <= 1e-8
+    assert r == pytest.approx(np.sqrt(len(pos) / np.pi))
 
 
 def test_drop_rounds_with_the_gradient_term():

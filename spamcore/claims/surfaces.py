@@ -135,6 +135,7 @@ def laplace_claim(ds):
                  expected="slope f of Δp against 1/R equals the slab's γ",
                  measured={"slope f": float(f), "intercept c": float(c), "gamma": gamma,
                            "R": ds.radius.values, "delta p": ds.pressure_jump.values,
-                           "gamma / R": ds.laplace_pressure.values},
+                           "gamma / R": ds.laplace_pressure.values,
+                           "residual force": ds.laplace_residual_force.values},
                  tolerance=f"f/γ within 1 ± {LAPLACE_TOLERANCE:.0%}",
                  passed=abs(f / gamma - 1.0) <= LAPLACE_TOLERANCE if gamma > 0 else None)

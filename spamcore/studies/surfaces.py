@@ -55,6 +55,8 @@ DROP_ATTRIBUTES = {
     "pressure_jump": ("pressure inside the relaxed disc (bulk equation of state)", "m2 l-6"),
     "laplace_pressure": ("Laplace's 2D pressure jump gamma / R", "m2 l-6"),
     "laplace_surface_energy": ("gamma of the Laplace scene's relaxed slab", "m2 l-5"),
+    "laplace_residual_force": ("largest force component left by the disc's relaxation",
+                               "m2 l-5"),
     "time": ("time", "t"),
     "a_grad": A_GRAD,
 }
@@ -248,16 +250,17 @@ def bulk_pressure(rho, potential, slope):
 
 
 def laplace_pressure(lattice, radius, margin, potential, slope, mass=1.0):
-    """(R, Δp) of a relaxed disc of sites within `radius`: R = √(N/(π n)) and the bulk
-    pressure (`bulk_pressure`, slope = `density_slope`) at the mean site density of the
-    particles within R/2 of its centre."""
+    """(R, Δp, residual force) of a relaxed disc of sites within `radius`: R = √(N/(π n)),
+    the bulk pressure (`bulk_pressure`, slope = `density_slope`) at the mean site density of
+    the particles within R/2 of its centre, and the largest force component the relaxation
+    leaves (above its tolerance where it stopped at the evaluation limit)."""
     pos, box = disc(lattice, radius, margin)
     masses = np.full(len(pos), mass)
-    relaxed, _, _ = relax(pos, box, masses, potential)
+    relaxed, _, residual = relax(pos, box, masses, potential)
     rho = dynamics.site_density(relaxed, box, masses, potential.kernel, potential.h)
     r_drop = np.sqrt(len(pos) / np.pi)
     inner = np.hypot(*(relaxed - relaxed.mean(axis=0)).T) < 0.5 * r_drop
-    return r_drop, bulk_pressure(float(rho[inner].mean()), potential, slope)
+    return r_drop, bulk_pressure(float(rho[inner].mean()), potential, slope), residual
 
 
 def drops_study(drops, laplace, slabs, *, mass=1.0, progress=None):
@@ -310,8 +313,9 @@ def _laplace_discs(laplace, slabs, mass):
     gamma = slab_surface_energy(laplace.lattice, laplace.kernel, laplace.h, laplace.a_grad,
                                 slabs=slabs, mass=mass)
     slope = density_slope(laplace.lattice, laplace.kernel, laplace.h, mass)
-    r, dp = np.array([laplace_pressure(laplace.lattice, radius, laplace.margin, potential,
-                                       slope, mass)
-                      for radius in laplace.radii]).T
+    r, dp, residual = np.array([laplace_pressure(laplace.lattice, radius, laplace.margin,
+                                                 potential, slope, mass)
+                                for radius in laplace.radii]).T
     return {"radius": ("disc", r), "pressure_jump": ("disc", dp),
-            "laplace_pressure": ("disc", gamma / r), "laplace_surface_energy": ((), gamma)}
+            "laplace_pressure": ("disc", gamma / r), "laplace_surface_energy": ((), gamma),
+            "laplace_residual_force": ("disc", residual)}
