@@ -175,8 +175,14 @@ def test_editing_a_module_reruns_the_jobs_that_import_it_and_their_downstream(
         importers = {job["outputs"] for job in dag if module in job["loads"]}
         assert got == _downstream(dag, importers), module
     rules = {job["outputs"]: job["rule"] for job in dag}
-    # the examples: dependencies the hand-written lists used to miss
-    assert any(rules[o] == "stability_md" for o in by_module["spamcore/theory/lattice_dynamics.py"])
+    # the examples: dependencies the hand-written lists used to miss (the map's MD
+    # points record the zone-boundary points their box admits, geometry of `core/lattices.py`)
+    assert any(rules[o] == "stability_md" for o in by_module["spamcore/core/lattices.py"])
+    # and none they do not have: the MD points import no theory, so editing it reruns only
+    # the theory map and what reads it, not the map's MD jobs
+    for module in ("lattice_dynamics", "elastic"):
+        scheduled = {rules[o] for o in by_module[f"spamcore/theory/{module}.py"]}
+        assert "stability_theory" in scheduled and "stability_md" not in scheduled, module
     assert any(rules[o] == "validate" and "fig1_density" in o[0]
                for o in by_module["spamcore/core/kernels.py"])
     assert any(rules[o] == "validate" and "fig4_trajectories" in o[0]

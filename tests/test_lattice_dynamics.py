@@ -65,7 +65,7 @@ def test_hessian_under_pressure_matches_finite_differences(lattice, potential, k
 @pytest.mark.parametrize("lattice", lattices.LATTICES)
 def test_dynamical_matrix_under_pressure_folds_to_the_hessian(lattice):
     cells, rho0 = SMALL[lattice], 0.9
-    k = lattice_dynamics.allowed_wavevectors(lattice, cells)
+    k = lattices.allowed_wavevectors(lattice, cells)
     co = POTENTIALS["rho_grad"]
     dk = lattice_dynamics.dynamical_matrices(lattice, k, "m4", 3.0, co, rho0=rho0)
     np.testing.assert_allclose(dk, np.conj(np.transpose(dk, (0, 2, 1))), atol=1e-15)
@@ -94,7 +94,7 @@ def test_stress_term_is_a_pair_potential():
 @pytest.mark.parametrize("potential", list(POTENTIALS))
 def test_dynamical_matrix_is_hermitian_and_folds_to_the_hessian(lattice, potential):
     cells = SMALL[lattice]
-    k = lattice_dynamics.allowed_wavevectors(lattice, cells)
+    k = lattices.allowed_wavevectors(lattice, cells)
     assert len(k) * len(lattices.lattice(lattice).primitive_basis) == len(
         lattices.positions(lattice, *cells)[0])
     dk = lattice_dynamics.dynamical_matrices(lattice, k, "lucy", 3.0, POTENTIALS[potential])

@@ -7,7 +7,7 @@ import pytest
 from spamcore.claims import pressure as claims
 from spamcore.core import lattices
 from spamcore.core.potentials import Coefficients
-from spamcore.theory import lattice_dynamics, pressure
+from spamcore.theory import pressure
 
 CO = Coefficients(1.0, 1.0)
 
@@ -17,7 +17,7 @@ def test_zone_grid_holds_the_zone_boundary_points_and_not_gamma(lattice):
     k = pressure.zone_grid(lattice, 12)
     assert len(k) == 12 * 12 - 1 and np.all(np.hypot(k[:, 0], k[:, 1]) > 0)
     frac = k @ lattices.lattice(lattice).primitive_vectors.T / (2 * np.pi)
-    for members in lattice_dynamics.ZONE_BOUNDARY[lattice].values():
+    for members in lattices.ZONE_BOUNDARY[lattice].values():
         for m in members:
             assert np.any(np.all(np.isclose(frac, m), axis=1))
 

@@ -10,15 +10,16 @@ from conftest import typed_scene
 from spamcore import config
 from spamcore.claims import conservation as conservation_claims
 from spamcore.claims import stability_map as map_claims
+from spamcore.core import lattices
 from spamcore.core.potentials import Coefficients
-from spamcore.studies import conservation, scenes, stability
+from spamcore.studies import conservation, scenes, stability, stability_theory
 
 
 def test_ld_verdict():
-    assert stability.ld_verdict(5, 1.0) == stability.UNSTABLE
-    assert stability.ld_verdict(2, 2.0) == stability.SOFT
-    assert stability.ld_verdict(2, np.nan) == stability.SOFT  # a zero acoustic branch
-    assert stability.ld_verdict(2, 1.0) == stability.STABLE
+    assert stability_theory.ld_verdict(5, 1.0) == stability.UNSTABLE
+    assert stability_theory.ld_verdict(2, 2.0) == stability.SOFT
+    assert stability_theory.ld_verdict(2, np.nan) == stability.SOFT  # a zero acoustic branch
+    assert stability_theory.ld_verdict(2, 1.0) == stability.STABLE
 
 
 def test_md_verdict():
@@ -74,9 +75,7 @@ def test_the_md_runs_of_a_point_are_the_maps_model():
 
 
 def test_boxes_admit_the_zone_boundary_points_their_labels_say():
-    from spamcore.theory import lattice_dynamics
-
-    few, all_ = ({lat: lattice_dynamics.admitted_points(lat, c) for lat, c in CELLS[k].items()}
+    few, all_ = ({lat: lattices.admitted_points(lat, c) for lat, c in CELLS[k].items()}
                  for k in ("few_k", "all_k"))
     assert few["square"] == {"X": (0, 2), "M": (0, 1)}
     assert few["triangular"] == few["hexagonal"] == {"M": (1, 3), "K": (0, 2)}
@@ -85,7 +84,7 @@ def test_boxes_admit_the_zone_boundary_points_their_labels_say():
 
 def _theory(kernels=("lucy", "smooth")):
     smap = _map(kernels=kernels)
-    return stability.theory_map(dataclasses.replace(smap, md=None)), smap
+    return stability_theory.theory_map(dataclasses.replace(smap, md=None)), smap
 
 
 def test_theory_map_verdicts():

@@ -9,7 +9,10 @@ sites) and by its primitive cell (vectors a1, a2 and the primitive basis):
   per primitive cell.
 
 Areas are chosen so that (sites per cell)/(cell area) = 1.  `LATTICES` is the registry
-(one entry per lattice, with its colour and line style in figures).
+(one entry per lattice, with its colour and line style in figures).  A periodic box of
+nx × ny cells has the Bloch wavevectors of `allowed_wavevectors`; `admitted_points` says
+which of the lattice's zone-boundary points (`ZONE_BOUNDARY`) are among them, i.e. whose
+phonons the box can hold.
 """
 
 from dataclasses import dataclass
@@ -129,3 +132,56 @@ def cells_for_range(name, h):
     """Smallest (nx, ny) whose periodic box is longer than 2h in both directions."""
     lx, ly = lattice(name).cell
     return int(np.floor(2.0 * h / lx)) + 1, int(np.floor(2.0 * h / ly)) + 1
+
+
+def allowed_wavevectors(name, cells):
+    """The distinct Bloch wavevectors (mod the reciprocal lattice) of a periodic box of cells."""
+    lx, ly = lattice(name).cell
+    nx, ny = cells
+    n, m = np.meshgrid(np.arange(2 * nx), np.arange(2 * ny), indexing="ij")
+    k = 2 * np.pi * np.column_stack([n.ravel() / (nx * lx), m.ravel() / (ny * ly)])
+    frac = np.round((k @ lattice(name).primitive_vectors.T / (2 * np.pi)) % 1.0, 9)
+    _, first = np.unique(frac % 1.0, axis=0, return_index=True)
+    return k[np.sort(first)]
+
+
+# The zone-boundary points of each lattice, every member of a star, in units of the
+# reciprocal vectors b1, b2 (`reciprocal_vectors`): the square lattice's X and M; the
+# triangular and honeycomb lattices' three M and two K (b1, b2 at 120°).
+ZONE_BOUNDARY = {
+    "square": {"X": ((0.5, 0.0), (0.0, 0.5)), "M": ((0.5, 0.5),)},
+    "triangular": {"M": ((0.5, 0.0), (0.0, 0.5), (0.5, 0.5)),
+                   "K": ((2 / 3, 1 / 3), (1 / 3, 2 / 3))},
+}
+ZONE_BOUNDARY["hexagonal"] = ZONE_BOUNDARY["triangular"]  # the same Bravais lattice
+
+
+def admitted_points(name, cells):
+    """{point: (members admitted, members)} of the lattice's zone-boundary points among the
+    Bloch wavevectors of a periodic box of `cells` rectangular cells: a box sees a point's
+    phonons only if it admits it.  (A rectangular box of the triangular or honeycomb lattice
+    always holds an even number of primitive rows, so it admits the M point b2/2.)"""
+    frac = allowed_wavevectors(name, cells) @ lattice(name).primitive_vectors.T
+    frac = frac / (2 * np.pi)
+    out = {}
+    for point, members in ZONE_BOUNDARY[name].items():
+        hit = [np.any(np.all(np.abs((frac - m + 0.5) % 1.0 - 0.5) < 1e-9, axis=1))
+               for m in np.array(members)]
+        out[point] = (int(sum(hit)), len(members))
+    return out
+
+
+def admitted_words(name, cells):
+    """'M 1/3, K 0/2': the zone-boundary points a box admits, for attributes and legends."""
+    return ", ".join(f"{p} {n}/{m}" for p, (n, m) in admitted_points(name, cells).items())
+
+
+def cell_attributes(cells):
+    """cells_<label>_<lattice> ("7x7" rectangular cells) and admits_<label>_<lattice>
+    ("M 1/3, K 0/2": the zone-boundary points the box admits) of every named box."""
+    out = {}
+    for label, per_lattice in cells.items():
+        for lat, (nx, ny) in per_lattice.items():
+            out[f"cells_{label}_{lat}"] = f"{nx}x{ny}"
+            out[f"admits_{label}_{lat}"] = admitted_words(lat, (nx, ny))
+    return out

@@ -1,5 +1,9 @@
 """The stability map: lattice dynamics, elastic theory and MD verdicts side by side.
 
+This module runs the map's MD points (`md_point`) and adds their verdicts to the theory map of
+`spamcore.studies.stability_theory` (`combine`); it imports no theory, so that a job of an MD
+point loads none and an edit of the theory does not rerun the MD.
+
 Verdict codes (every method, `VERDICT_LABELS`): STABLE 2, SOFT 1 (lattice dynamics: no zero
 modes beyond the translations but a shear branch ω ∝ k², i.e. C44 = 0; MD: some seeds
 melted), UNSTABLE 0, NO_VERDICT −1 (MD: an energy error above
@@ -16,10 +20,9 @@ from spamcore import io
 from spamcore.config import Scene
 from spamcore.core import dynamics
 from spamcore.core.analysis import NO_VERDICT_ENERGY_ERROR
-from spamcore.core.lattices import LATTICES
+from spamcore.core.lattices import LATTICES, admitted_words
 from spamcore.core.potentials import POTENTIALS, Coefficients
 from spamcore.studies.scenes import run
-from spamcore.theory import elastic, lattice_dynamics
 
 STABLE, SOFT, UNSTABLE, NO_VERDICT, NOT_RUN = 2, 1, 0, -1, -2
 VERDICT_LABELS = {STABLE: "stable", SOFT: "soft / mixed", UNSTABLE: "unstable",
@@ -61,72 +64,12 @@ def combinations(potentials, a_curv_values):
             for a in (a_curv_values if "curv" in p else [0.0])]
 
 
-def ld_verdict(zero_modes, exponent):
-    """UNSTABLE with zero modes beyond the 2 translations; SOFT when the softest acoustic
-    branch goes as k² at Γ (exponent ≥ 1.5, or NaN for a zero branch); else STABLE."""
-    if zero_modes > 2:
-        return UNSTABLE
-    return SOFT if not exponent < 1.5 else STABLE
-
-
 def md_points(smap):
     """The MD points of a stability map: lattice × (potential, a_c of the MD) × cell."""
     if smap.md is None:
         return []
     return [MapPoint(lat, pot, a, cell) for lat in LATTICES
             for pot, a in combinations(POTENTIALS, smap.md.a_curv) for cell in smap.cells]
-
-
-def _kernel_map(lattices, combos, h_values, cells, *, kernel, coefficients, mass):
-    """(zero modes, LD verdicts) over (lattice, combination, h, cell) and (C44, C11) over
-    (lattice, combination, h) of one weight function."""
-    shape = (len(lattices), len(combos), len(h_values))
-    zero = np.zeros((*shape, len(cells)), dtype=np.int64)
-    ldv = np.zeros((*shape, len(cells)), dtype=np.int64)
-    c44, c11 = np.zeros(shape), np.zeros(shape)
-    for a, lat in enumerate(lattices):
-        for b, (pot, a_curv) in enumerate(combos):
-            co = Coefficients(coefficients.rho, coefficients.grad, a_curv).switched(pot)
-            for c, h in enumerate(h_values):
-                cs = elastic.elastic_constants(lat, kernel, h, co, mass)
-                c44[a, b, c], c11[a, b, c] = cs["C44"], cs["C11"]
-                exps = lattice_dynamics.low_k_exponents(lat, kernel, h, co, mass)
-                slowest = np.nan if np.isnan(exps).any() else exps.max()  # softest branch
-                for d, label in enumerate(cells):
-                    zero[a, b, c, d] = lattice_dynamics.zero_modes(
-                        lat, cells[label][lat], kernel, h, co, mass)[0]
-                    ldv[a, b, c, d] = ld_verdict(zero[a, b, c, d], slowest)
-    return zero, ldv, c44, c11
-
-
-def theory_map(smap):
-    """Dataset of a `StabilityMap`'s theory verdicts over (kernel, lattice, combination, h,
-    cell): zero_modes, ld_verdict; and over (kernel, lattice, combination, h): C44 (relaxed)
-    and elastic_verdict.  The combinations switch the terms of their potential label on,
-    with the map's a_ρ and a_∇; the attributes give each cell and the zone-boundary points
-    its box admits."""
-    lattices, labels, h_values = list(LATTICES), list(smap.cells), smap.h.values
-    combos = combinations(POTENTIALS, smap.a_curv)
-    maps = [_kernel_map(lattices, combos, h_values, smap.cells, kernel=k,
-                        coefficients=smap.coefficients, mass=smap.mass) for k in smap.kernels]
-    zero, ldv, c44, c11 = (np.array(part) for part in zip(*maps, strict=True))
-    evs = np.where(c44 > 1e-12 * c11, STABLE, UNSTABLE)
-    dims = ("kernel", "lattice", "combination", "h")
-    ds = xr.Dataset(
-        {"zero_modes": ((*dims, "cell"), zero),
-         "ld_verdict": ((*dims, "cell"), ldv),
-         "C44": (dims, c44),
-         "elastic_verdict": (dims, evs),
-         "potential": ("combination", [p for p, _ in combos]),
-         "a_curv": ("combination", [a for _, a in combos])},
-        coords={"kernel": list(smap.kernels), "lattice": lattices,
-                "combination": [combination_label(p, a) for p, a in combos], "h": h_values,
-                "cell": labels})
-    _describe(ds)
-    ds.attrs.update(lattice_dynamics.cell_attributes(smap.cells),
-                    a_rho=float(smap.coefficients.rho),
-                    a_grad=float(smap.coefficients.grad), mass=float(smap.mass))
-    return ds
 
 
 def md_verdict(melting_times, energy_errors, duration):
@@ -139,7 +82,8 @@ def md_verdict(melting_times, energy_errors, duration):
     return UNSTABLE if melted.all() else (STABLE if not melted.any() else SOFT)
 
 
-def _describe(ds):
+def describe(ds):
+    """long_name and units of every map variable ds has, theory or MD, and of h."""
     attrs = {
         "zero_modes": ("Hessian zero modes of the periodic cell (translations included)", "1"),
         "ld_verdict": ("lattice-dynamics verdict: "
@@ -183,7 +127,7 @@ def run_attributes(scenes):
     return {"kernel": first.kernel, "h": float(first.h), "mass": float(first.mass),
             "a_rho": float(c.rho), "a_grad": float(c.grad), "a_curv": float(c.curv),
             "cells": "x".join(map(str, first.cells)),
-            "admits": lattice_dynamics.admitted_words(first.lattice, first.cells),
+            "admits": admitted_words(first.lattice, first.cells),
             "seeds": [int(s.seed) for s in scenes], "integrator": first.integrator,
             "dt": float(first.dt), "steps": int(first.steps),
             "displacement_rms": float(first.displacement_rms), "skin": float(first.skin)}
@@ -263,7 +207,7 @@ def combine(theory, md_points):
     out["md_verdict"] = (dims, verdict)
     out["melted_fraction"] = (dims, melted)
     out["max_energy_error"] = (dims, energy)
-    _describe(out)
+    describe(out)
     for name in MD_ATTRIBUTES if md_points else ():
         values = {str(ds.attrs[name]) for ds in md_points}
         if len(values) > 1:

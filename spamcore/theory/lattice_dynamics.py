@@ -195,59 +195,6 @@ def dynamical_matrices(lattice, kvectors, kernel, h, coefficients, mass=1.0, *, 
     return d if c == 0.0 else d + c * stress_matrices(lattice, kvectors, kernel, h, mass)
 
 
-def allowed_wavevectors(lattice, cells):
-    """The distinct Bloch wavevectors (mod the reciprocal lattice) of a periodic box of cells."""
-    lx, ly = lattices.lattice(lattice).cell
-    nx, ny = cells
-    n, m = np.meshgrid(np.arange(2 * nx), np.arange(2 * ny), indexing="ij")
-    k = 2 * np.pi * np.column_stack([n.ravel() / (nx * lx), m.ravel() / (ny * ly)])
-    frac = np.round((k @ lattices.lattice(lattice).primitive_vectors.T / (2 * np.pi)) % 1.0, 9)
-    _, first = np.unique(frac % 1.0, axis=0, return_index=True)
-    return k[np.sort(first)]
-
-
-# The zone-boundary points of each lattice, every member of a star, in units of the
-# reciprocal vectors b1, b2 (`lattices.reciprocal_vectors`): the square lattice's X and M; the
-# triangular and honeycomb lattices' three M and two K (b1, b2 at 120°).
-ZONE_BOUNDARY = {
-    "square": {"X": ((0.5, 0.0), (0.0, 0.5)), "M": ((0.5, 0.5),)},
-    "triangular": {"M": ((0.5, 0.0), (0.0, 0.5), (0.5, 0.5)),
-                   "K": ((2 / 3, 1 / 3), (1 / 3, 2 / 3))},
-}
-ZONE_BOUNDARY["hexagonal"] = ZONE_BOUNDARY["triangular"]  # the same Bravais lattice
-
-
-def admitted_points(lattice, cells):
-    """{point: (members admitted, members)} of the lattice's zone-boundary points among the
-    Bloch wavevectors of a periodic box of `cells` rectangular cells: a box sees a point's
-    phonons only if it admits it.  (A rectangular box of the triangular or honeycomb lattice
-    always holds an even number of primitive rows, so it admits the M point b2/2.)"""
-    frac = allowed_wavevectors(lattice, cells) @ lattices.lattice(lattice).primitive_vectors.T
-    frac = frac / (2 * np.pi)
-    out = {}
-    for point, members in ZONE_BOUNDARY[lattice].items():
-        hit = [np.any(np.all(np.abs((frac - m + 0.5) % 1.0 - 0.5) < 1e-9, axis=1))
-               for m in np.array(members)]
-        out[point] = (int(sum(hit)), len(members))
-    return out
-
-
-def admitted_words(lattice, cells):
-    """'M 1/3, K 0/2': the zone-boundary points a box admits, for attributes and legends."""
-    return ", ".join(f"{p} {n}/{m}" for p, (n, m) in admitted_points(lattice, cells).items())
-
-
-def cell_attributes(cells):
-    """cells_<label>_<lattice> ("7x7" rectangular cells) and admits_<label>_<lattice>
-    ("M 1/3, K 0/2": the zone-boundary points the box admits) of every named box."""
-    out = {}
-    for label, per_lattice in cells.items():
-        for lat, (nx, ny) in per_lattice.items():
-            out[f"cells_{label}_{lat}"] = f"{nx}x{ny}"
-            out[f"admits_{label}_{lat}"] = admitted_words(lat, (nx, ny))
-    return out
-
-
 SYMMETRY_POINTS = {
     "square": ("Γ", "X", "M", "Γ"),
     "triangular": ("Γ", "M", "K", "Γ"),
@@ -289,7 +236,7 @@ def frequencies(dynamical):
 
 def zero_modes(lattice, cells, kernel, h, coefficients, mass=1.0):
     """(zero modes, smallest nonzero eigenvalue) of the Hessian of a periodic box of cells."""
-    k = allowed_wavevectors(lattice, cells)
+    k = lattices.allowed_wavevectors(lattice, cells)
     ev = np.linalg.eigvalsh(dynamical_matrices(lattice, k, kernel, h, coefficients, mass))
     return mode_count(ev.ravel() * mass)
 
@@ -362,8 +309,8 @@ def sweep(lattice_names, h_values, cells, *, kernel, dispersion_h, potentials=PO
     }
     io.describe(ds, attrs)
     ds["h"].attrs.update(long_name="range of the weight function", units="l")
-    ds.attrs.update(cell_attributes({label: {lat: cells[label][lat] for lat in lattice_names}
-                                     for label in labels}))
+    ds.attrs.update(lattices.cell_attributes(
+        {label: {lat: cells[label][lat] for lat in lattice_names} for label in labels}))
     for lat in lattice_names:
         ds.attrs[f"path_{lat}"] = "; ".join(f"{n} {x:.6g}" for n, x in paths[lat][2])
     ds.attrs.update(kernel=kernel, dispersion_h=float(dispersion_h), a_rho=coefficients.rho,

@@ -1,0 +1,83 @@
+"""The theory half of the stability map: lattice-dynamics and elastic verdicts.
+
+Over kernel × lattice × (potential, a_c) × h, each periodic box's Hessian zero modes and the
+low-k exponent of its softest acoustic branch give the lattice-dynamics verdict
+(`ld_verdict`), and the relaxed shear constant C44 the elastic verdict (`theory_map`); the
+verdict codes are those of `spamcore.studies.stability`, whose MD points (no theory needed to
+run them) `stability.combine` adds.
+"""
+
+import numpy as np
+import xarray as xr
+
+from spamcore.core.lattices import LATTICES, cell_attributes
+from spamcore.core.potentials import POTENTIALS, Coefficients
+from spamcore.studies.stability import (
+    SOFT,
+    STABLE,
+    UNSTABLE,
+    combination_label,
+    combinations,
+    describe,
+)
+from spamcore.theory import elastic, lattice_dynamics
+
+
+def ld_verdict(zero_modes, exponent):
+    """UNSTABLE with zero modes beyond the 2 translations; SOFT when the softest acoustic
+    branch goes as k² at Γ (exponent ≥ 1.5, or NaN for a zero branch); else STABLE."""
+    if zero_modes > 2:
+        return UNSTABLE
+    return SOFT if not exponent < 1.5 else STABLE
+
+
+def _kernel_map(lattices, combos, h_values, cells, *, kernel, coefficients, mass):
+    """(zero modes, LD verdicts) over (lattice, combination, h, cell) and (C44, C11) over
+    (lattice, combination, h) of one weight function."""
+    shape = (len(lattices), len(combos), len(h_values))
+    zero = np.zeros((*shape, len(cells)), dtype=np.int64)
+    ldv = np.zeros((*shape, len(cells)), dtype=np.int64)
+    c44, c11 = np.zeros(shape), np.zeros(shape)
+    for a, lat in enumerate(lattices):
+        for b, (pot, a_curv) in enumerate(combos):
+            co = Coefficients(coefficients.rho, coefficients.grad, a_curv).switched(pot)
+            for c, h in enumerate(h_values):
+                cs = elastic.elastic_constants(lat, kernel, h, co, mass)
+                c44[a, b, c], c11[a, b, c] = cs["C44"], cs["C11"]
+                exps = lattice_dynamics.low_k_exponents(lat, kernel, h, co, mass)
+                slowest = np.nan if np.isnan(exps).any() else exps.max()  # softest branch
+                for d, label in enumerate(cells):
+                    zero[a, b, c, d] = lattice_dynamics.zero_modes(
+                        lat, cells[label][lat], kernel, h, co, mass)[0]
+                    ldv[a, b, c, d] = ld_verdict(zero[a, b, c, d], slowest)
+    return zero, ldv, c44, c11
+
+
+def theory_map(smap):
+    """Dataset of a `StabilityMap`'s theory verdicts over (kernel, lattice, combination, h,
+    cell): zero_modes, ld_verdict; and over (kernel, lattice, combination, h): C44 (relaxed)
+    and elastic_verdict.  The combinations switch the terms of their potential label on,
+    with the map's a_ρ and a_∇; the attributes give each cell and the zone-boundary points
+    its box admits."""
+    lattices, labels, h_values = list(LATTICES), list(smap.cells), smap.h.values
+    combos = combinations(POTENTIALS, smap.a_curv)
+    maps = [_kernel_map(lattices, combos, h_values, smap.cells, kernel=k,
+                        coefficients=smap.coefficients, mass=smap.mass) for k in smap.kernels]
+    zero, ldv, c44, c11 = (np.array(part) for part in zip(*maps, strict=True))
+    evs = np.where(c44 > 1e-12 * c11, STABLE, UNSTABLE)
+    dims = ("kernel", "lattice", "combination", "h")
+    ds = xr.Dataset(
+        {"zero_modes": ((*dims, "cell"), zero),
+         "ld_verdict": ((*dims, "cell"), ldv),
+         "C44": (dims, c44),
+         "elastic_verdict": (dims, evs),
+         "potential": ("combination", [p for p, _ in combos]),
+         "a_curv": ("combination", [a for _, a in combos])},
+        coords={"kernel": list(smap.kernels), "lattice": lattices,
+                "combination": [combination_label(p, a) for p, a in combos], "h": h_values,
+                "cell": labels})
+    describe(ds)
+    ds.attrs.update(cell_attributes(smap.cells),
+                    a_rho=float(smap.coefficients.rho),
+                    a_grad=float(smap.coefficients.grad), mass=float(smap.mass))
+    return ds
