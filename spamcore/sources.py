@@ -58,13 +58,22 @@ def _import_statements(text):
     ("", 1, ("b",)).  Parsed once per text: the workflow asks for the same modules once per
     rule."""
     statements = []
-    for node in ast.walk(ast.parse(text)):
+    for node in _statements(ast.parse(text).body):
         if isinstance(node, ast.Import):
             statements.append((None, 0, tuple(alias.name for alias in node.names)))
         elif isinstance(node, ast.ImportFrom):
             names = tuple(alias.name for alias in node.names)
             statements.append((node.module or "", node.level, names))
     return tuple(statements)
+
+
+def _statements(body):
+    """Every statement of a block, and of the blocks nested in it (functions, classes, if,
+    try, with, loops, match): where an import can be, without walking any expression."""
+    for node in body:
+        yield node
+        for block in ("body", "orelse", "finalbody", "handlers", "cases"):
+            yield from _statements(getattr(node, block, ()))
 
 
 def _with_parents(name):
@@ -76,9 +85,12 @@ def _with_parents(name):
 def imported_files(path, package_dir, modules=()):
     """Sorted spamcore source files that the file `path` (and the dotted `modules`) import,
     directly or through other spamcore modules."""
-    seen, todo = set(), [*imported_names(path, package_dir), *modules]
+    seen, names, todo = set(), set(), [*imported_names(path, package_dir), *modules]
     while todo:
         for name in _with_parents(todo.pop()):
+            if name in names:
+                continue
+            names.add(name)
             found = module_file(name, package_dir)
             if found is not None and found not in seen:
                 seen.add(found)
