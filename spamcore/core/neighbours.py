@@ -21,12 +21,14 @@ def check_box(box, cutoff):
             )
 
 
-@vectorize(["float64(float64, float64)"], cache=True)
+@vectorize(cache=True)
 def minimum_image(d, length):
     """d − L round(d/L): the periodic image of a separation closest to zero (elementwise:
     separation vectors (…, 2) against a box (2,) broadcast).  Written with 1/L, which a
     numba loop over pairs computes once when L is a local: a division per pair costs 10 %
-    of the force evaluation."""
+    of the force evaluation.  Compiled (or loaded from the cache) at its first call, for the
+    argument types of that call: importing the module, as the workflow does to build its
+    DAG, starts no compiler (a signature given here cost each import ~0.5 s)."""
     return d - length * np.floor(d * (1.0 / length) + 0.5)
 
 
