@@ -128,6 +128,27 @@ def test_an_edited_module_is_parsed_again(tmp_path):
         "spamcore", "spamcore.b", "spamcore.c", "spamcore.c.d"]
 
 
+def test_imports_nested_in_any_block_are_followed(tmp_path):
+    """Imports in functions, classes, branches, handlers, loops, with and match blocks count
+    (a lazy import still runs the module); names in expressions are no imports."""
+    package = tmp_path / "spamcore"
+    package.mkdir()
+    (package / "a.py").write_text(
+        "def f():\n    import spamcore.b\n"
+        "class C:\n    from spamcore import c\n"
+        "try:\n    pass\nexcept ImportError:\n    import spamcore.d\n"
+        "else:\n    import spamcore.e\nfinally:\n    import spamcore.f\n"
+        "for _ in ():\n    pass\nelse:\n    import spamcore.g\n"
+        "with open(__file__):\n    if True:\n        pass\n    else:\n"
+        "        import spamcore.h\n"
+        "match 1:\n    case 1:\n        import spamcore.i\n"
+        "x = [spamcore.j for spamcore in ()]\n")
+    for name in "bcdefghij":
+        (package / f"{name}.py").write_text("")
+    files = sources.imported_files(package / "a.py", package)
+    assert [f.stem for f in files] == list("bcdefghi")
+
+
 def _downstream(jobs, first):
     """The jobs `first` and every job that reads an output of one of them, transitively."""
     scheduled, produced = set(first), {o for outputs in first for o in outputs}
