@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import xarray as xr
-from conftest import ROOT, TINY_CONFIG, assert_same_datasets, snakemake, write_config
+from conftest import MEASURED, ROOT, TINY_CONFIG, assert_same_datasets, snakemake, write_config
 
 from spamcore import config
 from spamcore.report.figures import LATTICE_SUMS, MD_RUNS, figures
@@ -313,10 +313,15 @@ def _statuses(work):
 
 def test_a_rerun_elsewhere_gives_bitwise_identical_datasets_and_the_same_claims(tiny_run,
                                                                                   workdir):
-    """A second run of the tiny study: the same data, and every claim with the same status
-    (none depends on the wall-clock measurements, which differ)."""
-    snakemake(workdir)
-    assert assert_same_datasets(tiny_run, workdir) > 30
+    """A second run of the tiny study's datasets and validation: the same data, and every
+    claim with the same status (none depends on the wall-clock measurements, which differ).
+    Its figures are left out: drawn from the data, they hold none, and cost 40 % of the run;
+    so is the timeline of the run's own jobs."""
+    data = [str(p.relative_to(tiny_run)) for p in sorted((tiny_run / "results/data").rglob("*.nc"))
+            if p.name not in MEASURED]
+    snakemake(workdir, "results/reports/validation.md", *data)
+    assert not (workdir / "results/figures").exists()
+    assert assert_same_datasets(workdir, tiny_run) > 30
     first, second = _statuses(tiny_run), _statuses(workdir)
     assert len(first) > 50 and first == second
 
