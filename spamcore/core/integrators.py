@@ -24,6 +24,7 @@ import numpy as np
 from numba import njit
 
 from spamcore.core import potentials
+from spamcore.core.arrays import copy_into
 from spamcore.core.neighbours import minimum_image, pair_list
 from spamcore.core.registry import lookup, numbered
 
@@ -68,15 +69,6 @@ def _needs_rebuild(pos, vel, ref, box, dt, skin):
         dmax2 = max(dmax2, dx * dx + dy * dy)
         vmax2 = max(vmax2, vel[k, 0] ** 2 + vel[k, 1] ** 2)
     return 2.0 * (np.sqrt(dmax2) + 2.0 * dt * np.sqrt(vmax2)) > skin
-
-
-@njit(cache=True)
-def _copy(target, source):
-    """target[:] = source for (N, 2) arrays, as a loop: the slice assignment's shape check
-    and its error message took seconds to compile."""
-    for k in range(target.shape[0]):
-        for d in range(2):
-            target[k, d] = source[k, d]
 
 
 @njit(cache=True)
@@ -152,12 +144,12 @@ def _rk2_step(pos, vel, force, inv_m, dt, box, masses, ii, jj, kid, h, coeffs, r
     work: scratch (5, N, 2); rows 0 and 1 hold q and v_½.
     """
     q0, vhalf = work[0], work[1]
-    _copy(q0, pos)
-    _copy(vhalf, vel)
+    copy_into(q0, pos)
+    copy_into(vhalf, vel)
     _kick(vhalf, force, inv_m, 0.5 * dt)
     _drift(pos, vel, 0.5 * dt)
     potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, scratch)
-    _copy(pos, q0)
+    copy_into(pos, q0)
     _drift(pos, vhalf, dt)
     _kick(vel, force, inv_m, dt)
     return potentials.forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, scratch)
@@ -185,7 +177,7 @@ def advance(pos, vel, force, masses, box, kid, h, coeffs, rho0, integrator, dt, 
     for step in range(nsteps):
         if _needs_rebuild(pos, vel, ref, box, dt, skin):
             ii, jj = pair_list(pos, box, h + skin)
-            _copy(ref, pos)
+            copy_into(ref, pos)
             rebuilds += 1
             scratch = potentials.pair_workspace(ii.size, masses.size)
         if integrator == RK4:

@@ -41,6 +41,7 @@ import numpy as np
 from numba import njit, prange
 
 from spamcore.core import kernels
+from spamcore.core.arrays import add_into
 from spamcore.core.neighbours import minimum_image, pair_list
 
 TERMS = ("rho", "grad", "curv")  # order of the coefficients and of the energies returned
@@ -343,16 +344,6 @@ def _add_pair_forces(masses, coeffs, drho, grad, curv, geo, pairs, runs, force):
 
 
 @njit(cache=True)
-def _add_into(total, part):
-    """total += part, element by element in memory order (C-contiguous arrays of one shape):
-    the array expression's broadcasting check and its error message took seconds to
-    compile."""
-    t, p = total.reshape(total.size), part.reshape(part.size)
-    for k in range(t.size):
-        t[k] += p[k]
-
-
-@njit(cache=True)
 def _chunk_bounds(npairs):
     """Pair index bounds of the CHUNKS chunks (CHUNKS + 1 values, as even as can be)."""
     return (np.arange(CHUNKS + 1) * npairs) // CHUNKS
@@ -397,11 +388,11 @@ def _chunked_pair_sums(pos, box, masses, ii, jj, kid, h, work, with_grad, with_c
     total_rho, total_grad, total_curv = work[3], work[5], work[6]
     for c in range(1, CHUNKS):
         rho, grad, curv, _ = _chunk_sums(work, c, n)
-        _add_into(total_rho, rho)
+        add_into(total_rho, rho)
         if with_grad:
-            _add_into(total_grad, grad)
+            add_into(total_grad, grad)
         if with_curv:
-            _add_into(total_curv, curv)
+            add_into(total_curv, curv)
     return total_rho, total_grad, total_curv
 
 
@@ -417,7 +408,7 @@ def _chunked_pair_forces(npairs, masses, coeffs, drho, grad, curv, work, force):
         geo, pairs = _chunk_scratch(work, bounds[c], bounds[c + 1])
         _add_pair_forces(masses, coeffs, drho, grad, curv, geo, pairs, work[2][c], part)
     for c in range(1, CHUNKS):
-        _add_into(force, _chunk_sums(work, c, masses.size)[3])
+        add_into(force, _chunk_sums(work, c, masses.size)[3])
 
 
 @njit(inline="always")

@@ -28,6 +28,7 @@ import numpy as np
 from numba import njit
 
 from spamcore.core import potentials
+from spamcore.core.arrays import copy_into
 
 MEMORY = 30  # pairs (s, y) kept: scipy's maxcor of the study's relaxations
 SEARCH_EVALUATIONS = 20  # evaluations a line search may take (scipy's maxls)
@@ -50,15 +51,6 @@ def _largest_component(g):
             return gi
         largest = max(largest, abs(gi))
     return largest
-
-
-@njit(cache=True)
-def _copy(target, source):
-    """target[:] = source, as a loop: the slice assignment's shape check and its error
-    message took seconds to compile (as do the array expressions this module writes as
-    loops)."""
-    for i in range(target.size):
-        target[i] = source[i]
 
 
 @njit(cache=True)
@@ -248,7 +240,7 @@ def lbfgs(x0, box, masses, kid, h, coeffs, rho0, gtol, max_iterations, maxcor, m
         _direction(g, x, s_mem, y_mem, sy, head, col, theta, z, d)
         dnorm = np.sqrt(np.dot(d, d))
         stp = min(1.0 / dnorm, STEP_MAX) if iterations == 0 else 1.0
-        _copy(t, x)
+        copy_into(t, x)
         g_old, f_old = g, f
         gd = np.dot(g, d)
         gd_old = gd
@@ -261,7 +253,7 @@ def lbfgs(x0, box, masses, kid, h, coeffs, rho0, gtol, max_iterations, maxcor, m
                 break
             trials += 1
             if stp == 1.0:
-                _copy(x, z)
+                copy_into(x, z)
             else:
                 for i in range(n):
                     x[i] = stp * d[i] + t[i]
@@ -275,7 +267,7 @@ def lbfgs(x0, box, masses, kid, h, coeffs, rho0, gtol, max_iterations, maxcor, m
             if done:
                 break
         if failed:
-            _copy(x, t)
+            copy_into(x, t)
             f, g = f_old, g_old
             if col == 0:
                 return x, f, SEARCH_FAILED, iterations, evaluations
@@ -308,7 +300,7 @@ def lbfgs(x0, box, masses, kid, h, coeffs, rho0, gtol, max_iterations, maxcor, m
         else:
             tail = (tail + 1) % maxcor
             head = (head + 1) % maxcor
-        _copy(s_mem[tail], d)
-        _copy(y_mem[tail], y)
+        copy_into(s_mem[tail], d)
+        copy_into(y_mem[tail], y)
         sy[tail] = dr
         theta = np.dot(y, y) / dr
