@@ -136,11 +136,12 @@ def cells_for_range(name, h):
 
 def allowed_wavevectors(name, cells):
     """The distinct Bloch wavevectors (mod the reciprocal lattice) of a periodic box of cells."""
-    lx, ly = lattice(name).cell
+    lat = lattice(name)
+    lx, ly = lat.cell
     nx, ny = cells
     n, m = np.meshgrid(np.arange(2 * nx), np.arange(2 * ny), indexing="ij")
     k = 2 * np.pi * np.column_stack([n.ravel() / (nx * lx), m.ravel() / (ny * ly)])
-    frac = np.round((k @ lattice(name).primitive_vectors.T / (2 * np.pi)) % 1.0, 9)
+    frac = np.round((k @ lat.primitive_vectors.T / (2 * np.pi)) % 1.0, 9)
     _, first = np.unique(frac % 1.0, axis=0, return_index=True)
     return k[np.sort(first)]
 
