@@ -85,17 +85,17 @@ def _with_parents(name):
 def imported_files(path, package_dir, modules=()):
     """Sorted spamcore source files that the file `path` (and the dotted `modules`) import,
     directly or through other spamcore modules."""
-    seen, names, todo = set(), set(), [*imported_names(path, package_dir), *modules]
+    files, names, todo = set(), set(), [*imported_names(path, package_dir), *modules]
     while todo:
         for name in _with_parents(todo.pop()):
             if name in names:
                 continue
             names.add(name)
-            found = module_file(name, package_dir)
-            if found is not None and found not in seen:
-                seen.add(found)
+            found = module_file(name, package_dir)  # one file per name, so each is new
+            if found is not None:
+                files.add(found)
                 todo += imported_names(found, package_dir)
-    return sorted(seen)
+    return sorted(files)
 
 
 def package_files(package_dir):
