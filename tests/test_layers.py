@@ -101,6 +101,21 @@ def test_scripts_never_import_scripts():
                     path.name
 
 
+def test_the_workflow_starts_without_scipys_numerics_or_matplotlib():
+    """Every Snakemake start (a run, a dry run) imports the spamcore modules of the rule
+    files; scipy.integrate alone would add ~0.6 s to each, and none of them needs it."""
+    statements = [line for path in sorted((ROOT / "workflow/rules").glob("*.smk"))
+                  for line in path.read_text().splitlines()
+                  if line.startswith(("from spamcore", "import spamcore"))]
+    assert statements
+    heavy = ("scipy.integrate", "scipy.optimize", "scipy.special", "scipy.linalg", "matplotlib")
+    code = "\n".join([*statements, "import sys",
+                      f"print([m for m in {heavy} if m in sys.modules])"])
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                            check=True, cwd=ROOT)
+    assert result.stdout.split() == ["[]"], result.stdout
+
+
 def _numba_kernel(node):
     return any("njit" in ast.unparse(d) or "vectorize" in ast.unparse(d)
                for d in node.decorator_list)

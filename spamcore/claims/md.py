@@ -11,12 +11,10 @@ import numpy as np
 
 from spamcore.claims import Claim, not_evaluated
 from spamcore.core import analysis
-from spamcore.core.analysis import NO_VERDICT_ENERGY_ERROR
+from spamcore.core.analysis import ENERGY_TOLERANCE, NO_VERDICT_ENERGY_ERROR
 from spamcore.core.lattices import LATTICES
 from spamcore.studies.melting import spread
 from spamcore.theory import lattice_sums
-
-ENERGY_TOLERANCE = 1e-4  # largest relative total-energy error a run may have
 
 
 def scene_data(data):

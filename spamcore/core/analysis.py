@@ -7,7 +7,8 @@ reaches threshold × the nearest-neighbour distance b; the threshold is the conf
 `melting.threshold`.
 
 A run whose largest relative energy error exceeds NO_VERDICT_ENERGY_ERROR gives no verdict on
-the physics: its integration failed.
+the physics: its integration failed.  One within ENERGY_TOLERANCE conserves energy (the MD
+scenes' energy claims).
 """
 
 import numpy as np
@@ -16,6 +17,7 @@ from spamcore.core import lattices
 from spamcore.core.neighbours import minimum_image, pair_list
 
 NO_VERDICT_ENERGY_ERROR = 1e-3  # largest |E − E0|/|E0| of a run that gives a verdict
+ENERGY_TOLERANCE = 1e-4  # largest |E − E0|/|E0| of a run that conserves energy
 
 
 def rms_displacement(positions, sites, box):

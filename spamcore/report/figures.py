@@ -16,9 +16,8 @@ figure").
 
 from dataclasses import dataclass, field
 
-from spamcore.claims.md import ENERGY_TOLERANCE
 from spamcore.core import kernels
-from spamcore.core.analysis import NO_VERDICT_ENERGY_ERROR
+from spamcore.core.analysis import ENERGY_TOLERANCE, NO_VERDICT_ENERGY_ERROR
 from spamcore.core.lattices import LATTICES
 from spamcore.sources import resolve
 
