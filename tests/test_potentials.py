@@ -93,18 +93,57 @@ def test_perfect_lattice_has_no_force(lattice):
     assert max(energies.values()) < 1e-28
 
 
-@pytest.mark.parametrize("terms", list(COEFFS))
-def test_a_minimisers_objective_is_the_energy_and_minus_the_forces_bit_for_bit(terms):
-    """`fresh_energy_and_gradient` (one call per evaluation) returns what a minimiser made
-    from `energy_and_forces` got: the terms' energies added in order, and −F flat."""
-    s = _system("triangular", 2.7, rms=0.2)
-    pot = dynamics.DensityPotential("smooth", 2.7, COEFFS[terms], rho0=1.0)
-    energies, force = pot.energy_and_forces(s.positions, s.box, s.masses)
-    energy, gradient = potentials.fresh_energy_and_gradient(
-        s.positions.ravel(), s.box, s.masses, kernels.kernel("smooth").id, 2.7,
-        COEFFS[terms].array(), 1.0)
+def _objective(pot, x, box, masses, listed, skin=0.3):
+    """listed_energy_and_gradient of pot at the flat positions x: (Φ, ∂Φ/∂x, listed)."""
+    return potentials.listed_energy_and_gradient(
+        x, box, masses, kernels.kernel(pot.kernel).id, pot.h, pot.coefficients.array(),
+        pot.rho0, skin, listed)
+
+
+def _same_objective_as_fresh_lists(pot, x, box, masses, listed):
+    """Evaluate at x; assert that Φ and ∂Φ/∂x are those of a fresh pair list, bit for bit
+    (the terms' energies added in order, and −F flat); return whether the list was kept."""
+    energy, gradient, kept = _objective(pot, x, box, masses, listed)
+    energies, force = pot.energy_and_forces(x.reshape(-1, 2), box, masses)
     assert energy == sum(energies.values())
     np.testing.assert_array_equal(gradient, -force.ravel())
+    return kept, np.shares_memory(kept[0], listed[0])
+
+
+@pytest.mark.parametrize("terms", list(COEFFS))
+def test_a_minimisers_objective_is_that_of_a_fresh_pair_list_bit_for_bit(terms):
+    """Along a random walk whose particles cross cell boundaries, the kept list gives at
+    every point the numbers of a list made afresh there (the same pairs in the same order),
+    whether it was kept (most steps) or made again (a particle changed cell or moved half
+    the skin)."""
+    s = _system("triangular", 2.7, rms=0.2)
+    pot = dynamics.DensityPotential("smooth", 2.7, COEFFS[terms], rho0=1.0)
+    rng = np.random.default_rng(7)
+    x = s.positions.ravel().copy()
+    listed = potentials.listed_pairs(s.positions, s.box, s.masses, pot.h, 0.3)
+    kept_steps = 0
+    for _ in range(60):
+        x += rng.normal(scale=0.02, size=x.size)
+        listed, kept = _same_objective_as_fresh_lists(pot, x, s.box, s.masses, listed)
+        kept_steps += kept
+    assert 10 <= kept_steps <= 55, kept_steps  # kept at most steps, made again at some
+
+
+def test_a_particle_that_changes_cell_makes_the_list_again():
+    """A move of 1e-9 across a cell boundary, far below half the skin, changes the order in
+    which a fresh list holds the pairs: the list is made again, with the fresh numbers."""
+    s = _system("square", 3.0, rms=0.0)
+    pot = dynamics.DensityPotential("lucy", 3.0, COEFFS["all"], rho0=1.0)
+    ncx, _ = neighbours.grid(s.box, pot.h)
+    pos = s.positions.copy()
+    edge = s.box[0] / ncx
+    pos[5, 0] = edge - 5e-10
+    listed = potentials.listed_pairs(pos, s.box, s.masses, pot.h, 0.3)
+    _, kept = _same_objective_as_fresh_lists(pot, pos.ravel(), s.box, s.masses, listed)
+    assert kept
+    pos[5, 0] = edge + 5e-10
+    _, kept = _same_objective_as_fresh_lists(pot, pos.ravel(), s.box, s.masses, listed)
+    assert not kept
 
 
 def test_box_shorter_than_2h_is_refused():

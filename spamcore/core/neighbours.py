@@ -2,6 +2,9 @@
 
 `pair_list` returns every pair i < j whose minimum-image distance is below the cutoff,
 each pair once; it is one numba function, called alike from Python and from numba code.
+`grid_pair_list` searches the cells of a shorter length than its cutoff: the pairs within
+that length come in `pair_list`'s order for that length, which a relaxation's evaluations
+reuse while no particle changes cell (`potentials.listed_energy_and_gradient`).
 `minimum_image` is a NumPy ufunc that numba code calls on numbers too.  The physics needs
 the minimum image to be the only image within the range h of the weight function, i.e. box
 lengths of at least 2h (`check_box`); a Verlet skin may take the list's cutoff beyond h.
@@ -49,14 +52,28 @@ def _neighbour_cell(cx, cy, ox, oy, ncx, ncy):
 
 
 @njit(cache=True)
-def _bin(pos, box, ncx, ncy):
-    """Counting sort of particles into ncx × ncy cells: (start, order) CSR arrays."""
+def grid(box, cell_size):
+    """(ncx, ncy): the most cells along each axis that are no shorter than cell_size."""
+    return max(1, int(box[0] // cell_size)), max(1, int(box[1] // cell_size))
+
+
+@njit(cache=True)
+def cell_indices(pos, box, ncx, ncy):
+    """The cell cx + ncx cy of each particle on the ncx × ncy grid (periodic)."""
     n = pos.shape[0]
     cell = np.empty(n, dtype=np.int64)
     for k in range(n):
         cx = int(np.floor(pos[k, 0] / box[0] * ncx)) % ncx
         cy = int(np.floor(pos[k, 1] / box[1] * ncy)) % ncy
         cell[k] = cx + ncx * cy
+    return cell
+
+
+@njit(cache=True)
+def _bin(pos, box, ncx, ncy):
+    """Counting sort of particles into ncx × ncy cells: (start, order) CSR arrays."""
+    n = pos.shape[0]
+    cell = cell_indices(pos, box, ncx, ncy)
     start = np.zeros(ncx * ncy + 1, dtype=np.int64)
     for k in range(n):
         start[cell[k] + 1] += 1
@@ -147,9 +164,18 @@ def pair_list(positions, box, cutoff):
     empty space holds more pairs than its mean density predicts), they are doubled and the
     search goes on from the particle it had reached, rather than starting again.
     """
+    return grid_pair_list(positions, box, cutoff, cutoff)
+
+
+@njit(cache=True)
+def grid_pair_list(positions, box, cell_size, cutoff):
+    """`pair_list`'s search on the cells of `grid(box, cell_size)` (cell_size ≤ cutoff): the
+    pairs i < j of neighbouring cells with r_ij < cutoff.  Among them, in the same order,
+    are those of `pair_list(positions, box, cell_size)` (two particles of cells that are not
+    neighbours are at least a cell apart), and so remain while each particle stays in its
+    cell and moves less than (cutoff − cell_size)/2."""
     n = positions.shape[0]
-    ncx = max(1, int(box[0] // cutoff))
-    ncy = max(1, int(box[1] // cutoff))
+    ncx, ncy = grid(box, cell_size)
     cell, start, order = _bin(positions, box, ncx, ncy)
     cells = (ncx, ncy, cell, start, order)
     room = _most_candidates(cells)

@@ -42,7 +42,7 @@ from numba import njit, prange
 
 from spamcore.core import kernels
 from spamcore.core.arrays import add_into
-from spamcore.core.neighbours import minimum_image, pair_list
+from spamcore.core.neighbours import cell_indices, grid, grid_pair_list, minimum_image, pair_list
 
 TERMS = ("rho", "grad", "curv")  # order of the coefficients and of the energies returned
 POTENTIALS = ("rho", "rho_grad", "rho_curv", "rho_grad_curv")  # the terms switched on
@@ -499,14 +499,47 @@ def fresh_forces(pos, box, masses, kid, h, coeffs, rho0, force):
 
 
 @njit(cache=True)
-def fresh_energy_and_gradient(x, box, masses, kid, h, coeffs, rho0):
-    """(Φ, ∂Φ/∂x) at the flat positions x = (x_1, y_1, x_2, …): the sum of the energies of
-    `fresh_forces`, added in their order, and minus its forces, flat — a minimiser's
-    objective in one call from Python."""
+def listed_pairs(pos, box, masses, h, skin):
+    """A minimiser's pair list, kept between its evaluations: the pairs of neighbouring
+    cells of h within h + skin (`neighbours.grid_pair_list`), the positions and cells it
+    was made at, and its workspace — (ii, jj, positions, cells, work)."""
+    ii, jj = grid_pair_list(pos, box, h, h + skin)
+    ncx, ncy = grid(box, h)
+    return (ii, jj, pos.copy(), cell_indices(pos, box, ncx, ncy),
+            pair_workspace(ii.size, masses.size))
+
+
+@njit(cache=True)
+def _lists_pairs_in_range(pos, box, h, skin, listed):
+    """Whether `listed` holds the pairs within h at pos in the order of a fresh
+    `pair_list(pos, box, h)`: no particle has left the cell it was in, nor moved skin/2."""
+    _, _, made_at, cells, _ = listed
+    ncx, ncy = grid(box, h)
+    now = cell_indices(pos, box, ncx, ncy)
+    limit = 0.25 * skin * skin
+    for k in range(now.size):
+        dx, dy = pos[k, 0] - made_at[k, 0], pos[k, 1] - made_at[k, 1]
+        if now[k] != cells[k] or dx * dx + dy * dy >= limit:
+            return False
+    return True
+
+
+@njit(cache=True)
+def listed_energy_and_gradient(x, box, masses, kid, h, coeffs, rho0, skin, listed):
+    """(Φ, ∂Φ/∂x, listed) at the flat positions x = (x_1, y_1, x_2, …): the sum of the
+    energies of `serial_forces`, added in their order, and minus its forces, flat — a
+    minimiser's objective in one call from Python.  Its pairs are `listed`
+    (`listed_pairs`), made afresh where they no longer hold those within h in a fresh
+    list's order: the same pairs in the same order as `fresh_forces` reads, so the same
+    numbers bit for bit, without the search at every evaluation (about half of it)."""
     n = masses.size
+    pos = x.reshape((n, 2))
+    if not _lists_pairs_in_range(pos, box, h, skin, listed):
+        listed = listed_pairs(pos, box, masses, h, skin)
+    ii, jj, _, _, work = listed
     force = np.empty((n, 2))
-    energies = fresh_forces(x.reshape((n, 2)), box, masses, kid, h, coeffs, rho0, force)
-    return energies[0] + energies[1] + energies[2], -force.reshape(2 * n)
+    energies = serial_forces(pos, box, masses, ii, jj, kid, h, coeffs, rho0, force, work)
+    return energies[0] + energies[1] + energies[2], -force.reshape(2 * n), listed
 
 
 @njit(cache=True)

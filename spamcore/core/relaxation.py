@@ -1,10 +1,11 @@
 """Energy minimisation in numba: the unconstrained path of L-BFGS-B, step by step.
 
-`lbfgs` lowers Φ (`potentials.fresh_energy_and_gradient`: a fresh pair list at every
-evaluation) from a start x0 as scipy's L-BFGS-B does without bounds (Byrd, Lu, Nocedal &
-Zhu 1995; Morales & Nocedal 2011; scipy.optimize.minimize(method="L-BFGS-B", jac=True,
-options={"gtol": gtol, "ftol": 0.0, "maxcor": m, "maxls": maxls, "maxiter": …,
-"maxfun": …})), with the same choices at every step:
+`lbfgs` lowers Φ (`potentials.listed_energy_and_gradient`: the numbers of a fresh pair list
+at every evaluation, from a list with a skin of PAIR_SKIN kept while it holds the pairs in
+range in a fresh list's order) from a start x0 as scipy's L-BFGS-B does without bounds
+(Byrd, Lu, Nocedal & Zhu 1995; Morales & Nocedal 2011; scipy.optimize.minimize(method=
+"L-BFGS-B", jac=True, options={"gtol": gtol, "ftol": 0.0, "maxcor": m, "maxls": maxls,
+"maxiter": …, "maxfun": …})), with the same choices at every step:
 
 * the direction is −H g, H the BFGS inverse of the last m pairs s = Δx, y = Δg from
   H₀ = I/θ, θ = y·y / s·y of the newest pair (the inverse of L-BFGS-B's compact B with
@@ -33,6 +34,7 @@ from spamcore.core.arrays import copy_into
 MEMORY = 30  # pairs (s, y) kept: scipy's maxcor of the study's relaxations
 SEARCH_EVALUATIONS = 20  # evaluations a line search may take (scipy's maxls)
 MAX_EVALUATIONS = 15000  # the run ends after the iteration that passes this (scipy's maxfun)
+PAIR_SKIN = 0.3  # the pair list's reach beyond h: the speed of an evaluation, not its numbers
 EPSILON = 2.220446049250313e-16  # float64's machine epsilon, as L-BFGS-B's
 STEP_MAX = 1e10  # the largest step of a line search
 SEARCH_FTOL, SEARCH_GTOL, SEARCH_XTOL = 1e-3, 0.9, 0.1  # dcsrch's tolerances in L-BFGS-B
@@ -225,7 +227,9 @@ def lbfgs(x0, box, masses, kid, h, coeffs, rho0, gtol, max_iterations, maxcor, m
     ITERATION_LIMIT, EVALUATION_LIMIT or SEARCH_FAILED)."""
     n = x0.size
     x = x0.copy()
-    f, g = potentials.fresh_energy_and_gradient(x, box, masses, kid, h, coeffs, rho0)
+    listed = potentials.listed_pairs(x.reshape((masses.size, 2)), box, masses, h, PAIR_SKIN)
+    f, g, listed = potentials.listed_energy_and_gradient(x, box, masses, kid, h, coeffs, rho0,
+                                                         PAIR_SKIN, listed)
     evaluated = x.copy()
     evaluations, iterations = 1, 0
     s_mem, y_mem = np.zeros((maxcor, n)), np.zeros((maxcor, n))
@@ -259,8 +263,8 @@ def lbfgs(x0, box, masses, kid, h, coeffs, rho0, gtol, max_iterations, maxcor, m
                     x[i] = stp * d[i] + t[i]
             if not (x[0] == evaluated[0] and np.array_equal(x, evaluated)):
                 evaluated = x.copy()
-                f, g = potentials.fresh_energy_and_gradient(evaluated, box, masses, kid, h,
-                                                              coeffs, rho0)
+                f, g, listed = potentials.listed_energy_and_gradient(
+                    evaluated, box, masses, kid, h, coeffs, rho0, PAIR_SKIN, listed)
                 evaluations += 1
             gd = np.dot(g, d)
             stp, done = search_next(f, gd, stp, state)
