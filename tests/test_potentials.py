@@ -102,12 +102,13 @@ def _objective(pot, x, box, masses, listed, skin=0.3):
 
 def _same_objective_as_fresh_lists(pot, x, box, masses, listed):
     """Evaluate at x; assert that Φ and ∂Φ/∂x are those of a fresh pair list, bit for bit
-    (the terms' energies added in order, and −F flat); return whether the list was kept."""
-    energy, gradient, kept = _objective(pot, x, box, masses, listed)
+    (the terms' energies added in order, and −F flat); return the list the evaluation
+    leaves, and whether it is the one it was given."""
+    energy, gradient, after = _objective(pot, x, box, masses, listed)
     energies, force = pot.energy_and_forces(x.reshape(-1, 2), box, masses)
     assert energy == sum(energies.values())
     np.testing.assert_array_equal(gradient, -force.ravel())
-    return kept, np.shares_memory(kept[0], listed[0])
+    return after, np.shares_memory(after[0], listed[0])
 
 
 @pytest.mark.parametrize("terms", list(COEFFS))
