@@ -164,16 +164,18 @@ def pair_list(positions, box, cutoff):
     empty space holds more pairs than its mean density predicts), they are doubled and the
     search goes on from the particle it had reached, rather than starting again.
     """
-    return grid_pair_list(positions, box, cutoff, cutoff)
+    ii, jj, _ = grid_pair_list(positions, box, cutoff, cutoff)
+    return ii, jj
 
 
 @njit(cache=True)
 def grid_pair_list(positions, box, cell_size, cutoff):
-    """`pair_list`'s search on the cells of `grid(box, cell_size)` (cell_size ≤ cutoff): the
-    pairs i < j of neighbouring cells with r_ij < cutoff.  Among them, in the same order,
-    are those of `pair_list(positions, box, cell_size)` (two particles of cells that are not
-    neighbours are at least a cell apart), and so remain while each particle stays in its
-    cell and moves less than (cutoff − cell_size)/2."""
+    """`pair_list`'s search on the cells of `grid(box, cell_size)` (cell_size ≤ cutoff):
+    (ii, jj, cell), the pairs i < j of neighbouring cells with r_ij < cutoff and the cell of
+    each particle (`cell_indices`).  Among the pairs, in the same order, are those of
+    `pair_list(positions, box, cell_size)` (two particles of cells that are not neighbours
+    are at least a cell apart), and so remain while each particle stays in its cell and
+    moves less than (cutoff − cell_size)/2."""
     n = positions.shape[0]
     ncx, ncy = grid(box, cell_size)
     cell, start, order = _bin(positions, box, ncx, ncy)
@@ -190,7 +192,7 @@ def grid_pair_list(positions, box, cell_size, cutoff):
         ii, jj = _grown(ii, count), _grown(jj, count)
         count, done = _fill_pairs(positions, box, cutoff, cells, xs, ys, room, ii, jj, done,
                                   count)
-    return ii[:count].copy(), jj[:count].copy()
+    return ii[:count].copy(), jj[:count].copy(), cell
 
 
 def brute_force_pair_list(positions, box, cutoff):

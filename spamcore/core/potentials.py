@@ -503,10 +503,8 @@ def listed_pairs(pos, box, masses, h, skin):
     """A minimiser's pair list, kept between its evaluations: the pairs of neighbouring
     cells of h within h + skin (`neighbours.grid_pair_list`), the positions and cells it
     was made at, and its workspace — (ii, jj, positions, cells, work)."""
-    ii, jj = grid_pair_list(pos, box, h, h + skin)
-    ncx, ncy = grid(box, h)
-    return (ii, jj, pos.copy(), cell_indices(pos, box, ncx, ncy),
-            pair_workspace(ii.size, masses.size))
+    ii, jj, cells = grid_pair_list(pos, box, h, h + skin)
+    return ii, jj, pos.copy(), cells, pair_workspace(ii.size, masses.size)
 
 
 @njit(cache=True)
