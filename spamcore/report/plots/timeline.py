@@ -40,7 +40,7 @@ def fig18_study_timeline(data):
     names = [r for r, _ in totals]
     bars.barh(range(len(names)), [t for _, t in totals],
               color=[colours[r] for r in names])
-    bars.set_yticks(range(len(names)), names, fontsize=5.5)
+    bars.set_yticks(range(len(names)), names, fontsize=6.5)
     bars.set_ylim(len(names) - 0.5, -0.5)
     bars.set_xscale("log")
     bars.set_xlabel("rule's total  [s]")
