@@ -100,3 +100,16 @@ def test_transform_claim_counts_each_unstable_point_as_the_point_by_point_refere
     for order in (ds, ds.transpose("component", ...)):
         measured = claims.dehnen_aly_claims(order)[0].measured
         assert measured == f"{expected} of {int(unstable.sum())} unstable compressed points"
+
+
+def test_lowest_transforms_equal_the_point_by_point_ones_with_points_repeated():
+    """Each distinct point is computed once; every point, repeated or not, gets the very
+    number `negative_transform_at` gives it."""
+    b = lattices.reciprocal_vectors("hexagonal")
+    ks = np.array([b[0] / 3, b[1] / 2, b[0] / 3, b[0] / 3, b[1] / 2])
+    kernels_at = ["lucy", "lucy", "lucy", "smooth", "lucy"]
+    lattices_at = ["hexagonal"] * 5
+    hs = [3.0, 3.0, 3.0, 3.0, 2.5]
+    expected = [claims.negative_transform_at(k, lat, kv, h)[0]
+                for k, lat, kv, h in zip(kernels_at, lattices_at, ks, hs, strict=True)]
+    assert claims.lowest_transforms(kernels_at, lattices_at, ks, hs) == expected

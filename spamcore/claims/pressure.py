@@ -54,6 +54,22 @@ def negative_transform_at(kernel, lattice, k, h):
     return float(values.min()), float(kh[np.argmin(values)])
 
 
+def lowest_transforms(kernel_names, lattice_names, ks, h_values):
+    """`negative_transform_at`'s min ŵ at each point (kernel, lattice, k, h), computed once
+    per distinct point: the points of one lattice, kernel and h at other potentials and
+    compressions mostly share their unstable wavevector (8739 points, 1480 distinct, in the
+    default sweep)."""
+    points = [(str(kernel), str(lattice), tuple(map(float, k)), float(h))
+              for kernel, lattice, k, h in zip(kernel_names, lattice_names, ks, h_values,
+                                               strict=True)]
+    lowest = {}
+    for point in points:
+        if point not in lowest:
+            kernel, lattice, k, h = point
+            lowest[point] = negative_transform_at(kernel, lattice, np.array(k), h)[0]
+    return [lowest[point] for point in points]
+
+
 def dehnen_aly_claims(ds):
     """Where compression makes a lattice unstable, is ŵ negative at an image of the unstable
     wavevector; and does a kernel with ŵ > 0 never go unstable under compression?"""
@@ -62,9 +78,7 @@ def dehnen_aly_claims(ds):
     where = np.nonzero(unstable.values)  # the unstable points, by numpy (not xarray) indexing
     at = {dim: comp[dim].values[where[axis]] for axis, dim in enumerate(unstable.dims)}
     ks = comp.unstable_k.transpose(*unstable.dims, "component").values[where]
-    lows = [negative_transform_at(str(kernel), str(lattice), k, float(h))[0]
-            for kernel, lattice, k, h in zip(at["kernel"], at["lattice"], ks, at["h"],
-                                             strict=True)]
+    lows = lowest_transforms(at["kernel"], at["lattice"], ks, at["h"])
     explained, points = sum(low < 0 for low in lows), len(lows)
     positive = [k for k in ds.kernel.values if kernels.kernel(str(k)).positive_definite]
     bad = {f"{k} {lat} {pot}": "unstable under compression at h = " + _ranges(
