@@ -10,7 +10,8 @@ from spamcore.studies import timeline
 
 def _job(name, start, duration, threads=1):
     return timeline.Job(name=name, rule=name.split("/")[0], end=start + duration,
-                        duration=duration, cpu_time=threads * 0.9 * duration, max_rss=100.0)
+                        duration=duration, cpu_time=threads * 0.9 * duration, max_rss=100.0,
+                        threads=threads)
 
 
 def _write_benchmark(root, name, end, seconds, cpu):
@@ -25,11 +26,14 @@ def _write_benchmark(root, name, end, seconds, cpu):
 def test_benchmark_files_give_rule_start_duration_and_cpu_time(tmp_path):
     _write_benchmark(tmp_path, "lattice_sums", 1000.0, 2.5, 2.0)
     _write_benchmark(tmp_path, "stability_md/square_rho", 1010.0, 8.0, "NA")
-    _write_benchmark(tmp_path, "md_scene/big", 1020.0, 8.0, 14.0)
-    jobs = timeline.read_benchmarks(tmp_path)
+    # two threads for 40 s, sampled by Snakemake for the first 15 s only: 30 s of CPU
+    _write_benchmark(tmp_path, "md_scene/big", 1050.0, 40.0, 30.0)
+    _write_benchmark(tmp_path, "md_scene/small", 1060.0, 8.0, 14.0)  # not given two threads
+    jobs = timeline.read_benchmarks(tmp_path, {"md_scene/big": 2})
     assert [(j.name, j.rule, j.threads) for j in jobs] == [
         ("lattice_sums", "lattice_sums", 1), ("stability_md/square_rho", "stability_md", 1),
-        ("md_scene/big", "md_scene", 2)]
+        ("md_scene/big", "md_scene", 2), ("md_scene/small", "md_scene", 1)]
+    assert [j.threads for j in timeline.read_benchmarks(tmp_path)] == [1, 1, 1, 1]
     assert jobs[0].start == pytest.approx(997.5)
     assert (jobs[0].cpu_time, jobs[1].cpu_time, jobs[0].max_rss) == (2.0, 0.0, 250.5)
 

@@ -449,6 +449,7 @@ def test_study_timeline_has_every_job_of_the_run_on_its_core(tiny_run):
         assert {"lattice_sums", "md_scene", "stability_md", "plot", "validate",
                 "validation_summary"} <= rules
         assert "study_timeline" not in rules  # it is made after every other job
+        assert (ds.threads == 1).all()  # no scene of the tiny config gets two threads
         benchmarks = list((tiny_run / "logs/benchmarks").rglob("*.tsv"))
         assert ds.sizes["job"] == len(benchmarks) - 2  # but its own and fig18's
         for var in ds.data_vars:

@@ -5,8 +5,10 @@ logs/benchmarks/<rule>/<job>.tsv, when it ends: its wall time `s`, `cpu_time`, `
 A job's end is the file's modification time and its start that minus `s`.  The last run is
 the latest job and every job before it back to the first gap of more than `gap` seconds in
 which no job ran (a Snakemake run keeps a job running until it ends).  Each job is drawn on
-a core: the lowest-numbered core free at its start; a job whose CPU time is t times its wall
-time (rounded, t > 1: a job of several threads) takes t of them.
+a core: the lowest-numbered core free at its start, or the lowest run of t free cores for a
+job the workflow gave t threads (`read_benchmarks`' `threads`).  The file's CPU time cannot
+tell those: Snakemake samples a job every 0.5 s for its first 15 s and then every 30 s, so a
+job of two threads and 40 s shows the CPU time of 15 s on each.
 """
 
 import csv
@@ -24,17 +26,18 @@ ATTRIBUTES = {
     "rule": ("the job's rule", "1"),
     "start": ("the job's start, from the run's first start", "s"),
     "duration": ("the job's wall time", "s"),
-    "cpu_time": ("the job's CPU time (every thread)", "s"),
+    "cpu_time": ("the job's CPU time (every thread) as Snakemake sampled it: every 0.5 s for "
+                 "15 s, then every 30 s, so up to 30 s short", "s"),
     "max_rss": ("the job's largest resident memory", "MB"),
     "core": ("the first core the job ran on", "1"),
-    "threads": ("cores the job kept busy: CPU time / wall time, rounded, at least 1", "1"),
+    "threads": ("threads the workflow gave the job (its rule's threads, at most --cores)", "1"),
 }
 
 
 @dataclass(frozen=True)
 class Job:
     """One job of a run: its benchmark's name (the path below logs/benchmarks without .tsv),
-    rule, end time (epoch s), wall and CPU time (s) and memory (MB)."""
+    rule, end time (epoch s), wall and CPU time (s), memory (MB) and threads."""
 
     name: str
     rule: str
@@ -42,18 +45,16 @@ class Job:
     duration: float
     cpu_time: float
     max_rss: float
+    threads: int = 1
 
     @property
     def start(self):
         return self.end - self.duration
 
-    @property
-    def threads(self):
-        return max(1, int(self.cpu_time / self.duration + 0.5)) if self.duration > 0 else 1
 
-
-def read_benchmark(path, root):
-    """The Job of one benchmark file below `root`."""
+def read_benchmark(path, root, threads=None):
+    """The Job of one benchmark file below `root`; threads: {name: threads} of the jobs given
+    more than one (the others ran on one)."""
     path = Path(path)
     name = path.relative_to(root).with_suffix("").as_posix()
     rule = name.split("/")[0]
@@ -65,13 +66,15 @@ def read_benchmark(path, root):
         return 0.0 if value in ("NA", "", "-") else float(value)
 
     return Job(name=name, rule=rule, end=os.path.getmtime(path), duration=number("s"),
-               cpu_time=number("cpu_time"), max_rss=number("max_rss"))
+               cpu_time=number("cpu_time"), max_rss=number("max_rss"),
+               threads=int((threads or {}).get(name, 1)))
 
 
-def read_benchmarks(root):
-    """Every Job of the benchmark files below `root`, by end time."""
+def read_benchmarks(root, threads=None):
+    """Every Job of the benchmark files below `root`, by end time (threads: as
+    `read_benchmark`)."""
     root = Path(root)
-    return sorted((read_benchmark(p, root) for p in root.rglob("*.tsv")),
+    return sorted((read_benchmark(p, root, threads) for p in root.rglob("*.tsv")),
                   key=lambda j: j.end)
 
 

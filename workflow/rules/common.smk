@@ -86,6 +86,11 @@ def benchmark_path(rule_name, job=None):
     return f"{BENCHMARKS}/{rule_name}/{job}.tsv"
 
 
+def job_benchmark(job):
+    """logs/benchmarks/<job>.tsv of a job named <rule>/<job> (SCENE_JOB, REPLICA_JOB)."""
+    return benchmark_path(*job.split("/", 1))
+
+
 def figure_caption(w):
     """Param of a plot job: its caption in the report, with its validation entries (read
     when the report is built; not a rerun trigger)."""
@@ -116,6 +121,26 @@ def scene_threads(w):
 
 def replica_threads(w):
     return estimates.scene_threads(replica_scene(w))
+
+
+# a scene's and a replica's job, as their benchmarks name them
+SCENE_JOB = "md_scene/{scene}"
+REPLICA_JOB = "md_replica/{scene}/{nx}x{ny}_seed{seed}"
+
+
+def job_threads():
+    """{job: threads} of the jobs that get more than one thread (at most --cores, as Snakemake
+    gives them), named as their benchmarks: fig18 draws each on that many cores."""
+    threads = {
+        SCENE_JOB.format(scene=name): estimates.scene_threads(scene)
+        for name, scene in STUDY.scenes.items()
+    }
+    for scene, cells, seed in replica_paths()[1]:
+        nx, ny = (int(n) for n in cells.split("x"))
+        threads[REPLICA_JOB.format(scene=scene, nx=nx, ny=ny, seed=seed)] = (
+            estimates.scene_threads(STUDY.replica(scene, (nx, ny), seed))
+        )
+    return {job: min(t, workflow.cores) for job, t in threads.items() if t > 1}
 
 
 def replica_paths():

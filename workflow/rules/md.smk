@@ -10,7 +10,7 @@ rule md_scene:
     log:
         "logs/md/{scene}.log",
     benchmark:
-        benchmark_path("md_scene", "{scene}")
+        job_benchmark(SCENE_JOB)
     wildcard_constraints:
         scene=alternatives(STUDY.scenes),
     conda:
@@ -36,7 +36,7 @@ rule md_replica:
     log:
         "logs/md/replicas/{scene}/{nx}x{ny}_seed{seed}.log",
     benchmark:
-        benchmark_path("md_replica", "{scene}/{nx}x{ny}_seed{seed}")
+        job_benchmark(REPLICA_JOB)
     wildcard_constraints:
         scene=alternatives(STUDY.scenes),
         nx=r"\d+",

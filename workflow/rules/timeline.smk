@@ -19,6 +19,7 @@ rule study_timeline:
         args=lambda w: {
             "benchmarks": BENCHMARKS,
             "cores": workflow.cores,
+            "threads": job_threads(),
         },
     script:
         "../scripts/study_timeline.py"

@@ -5,7 +5,7 @@ from spamcore.studies import timeline
 
 log = jobs.setup_logging(snakemake.log[0])
 args = snakemake.params.args
-run = timeline.last_run(timeline.read_benchmarks(args["benchmarks"]))
+run = timeline.last_run(timeline.read_benchmarks(args["benchmarks"], args["threads"]))
 ds = timeline.timeline(run, args["cores"])
 jobs.save_dataset(ds, snakemake.output.data, args, snakemake.rule)
 timeline.write_rule_totals(timeline.rule_totals(ds), snakemake.output.csv)
