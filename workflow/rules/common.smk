@@ -5,6 +5,7 @@ import os
 import re
 import sys
 from pathlib import Path
+from types import SimpleNamespace
 
 from spamcore import config as study_config
 from spamcore import sources
@@ -129,18 +130,20 @@ REPLICA_JOB = "md_replica/{scene}/{nx}x{ny}_seed{seed}"
 
 
 def job_threads():
-    """{job: threads} of the jobs that get more than one thread (at most --cores, as Snakemake
-    gives them), named as their benchmarks: fig18 draws each on that many cores."""
-    threads = {
-        SCENE_JOB.format(scene=name): estimates.scene_threads(scene)
-        for name, scene in STUDY.scenes.items()
-    }
+    """{job: threads} of the jobs that get more than one thread (their rules' `threads:`
+    functions, at most --cores, as Snakemake gives them), named as their benchmarks: fig18
+    draws each on that many cores."""
+    jobs = [(SCENE_JOB, scene_threads, {"scene": name}) for name in STUDY.scenes]
     for scene, cells, seed in replica_paths()[1]:
-        nx, ny = (int(n) for n in cells.split("x"))
-        threads[REPLICA_JOB.format(scene=scene, nx=nx, ny=ny, seed=seed)] = (
-            estimates.scene_threads(STUDY.replica(scene, (nx, ny), seed))
-        )
-    return {job: min(t, workflow.cores) for job, t in threads.items() if t > 1}
+        nx, ny = cells.split("x")
+        wildcards = {"scene": scene, "nx": nx, "ny": ny, "seed": seed}
+        jobs.append((REPLICA_JOB, replica_threads, wildcards))
+    threads = {}
+    for job, threads_of, wildcards in jobs:
+        given = min(threads_of(SimpleNamespace(**wildcards)), workflow.cores)
+        if given > 1:
+            threads[job.format(**wildcards)] = given
+    return threads
 
 
 def replica_paths():
