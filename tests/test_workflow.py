@@ -15,10 +15,19 @@ from pathlib import Path
 import numpy as np
 import pytest
 import xarray as xr
-from conftest import MEASURED, ROOT, TINY_CONFIG, assert_same_datasets, snakemake, write_config
+from conftest import (
+    MEASURED,
+    ROOT,
+    TINY_CONFIG,
+    assert_same_datasets,
+    snakemake,
+    typed_scene,
+    write_config,
+)
 
 from spamcore import config
 from spamcore.report.figures import LATTICE_SUMS, MD_RUNS, figures
+from spamcore.studies import estimates
 
 pytestmark = pytest.mark.workflow
 REGISTRY = figures(config.study(TINY_CONFIG, config.read_yaml(ROOT / "config/schema.yaml")))
@@ -466,6 +475,24 @@ def test_study_timeline_has_every_job_of_the_run_on_its_core(tiny_run):
     assert seconds == sorted(seconds, reverse=True)  # the slowest rule first
     for ext in ("png", "pdf"):
         assert (tiny_run / f"results/figures/fig18_study_timeline.{ext}").stat().st_size > 10_000
+
+
+def test_the_timeline_draws_a_two_thread_job_on_both_cores(finished):
+    """A scene big enough for the parallel passes gets two threads under --cores 2, and the
+    timeline draws its job with them (`job_threads`, the Snakefile's mapping from the rules'
+    own threads); the others keep one.  Only the timeline is redone (mtime triggers): it
+    reads the benchmarks of the finished run with the threads of the edited config."""
+    config = copy.deepcopy(TINY_CONFIG)
+    config["scenes"]["fig5_long"]["cells"] = [45, 40]  # 7200 particles, ~100 000 pairs
+    write_config(finished, config)
+    scene = typed_scene(**config["scenes"]["fig5_long"])
+    given = min(estimates.scene_threads(scene), 2)
+    snakemake(finished, "--rerun-triggers", "mtime", "--forcerun", "study_timeline",
+              "--", "results/data/study_timeline.nc")
+    with xr.open_dataset(finished / "results/data/study_timeline.nc") as ds:
+        threads = dict(zip(ds.job.values.tolist(), ds.threads.values.tolist(), strict=True))
+    assert threads.pop("md_scene/fig5_long") == given
+    assert set(threads.values()) == {1}
 
 
 def test_browsable_report(tiny_run):
