@@ -495,6 +495,17 @@ def test_the_timeline_draws_a_two_thread_job_on_both_cores(finished):
     assert set(threads.values()) == {1}
 
 
+def test_the_scheduler_runs_a_round_per_finished_job_not_a_chain_of_timers(finished):
+    """With Snakemake's job rate limiter each finished job starts another chain of
+    one-second scheduling rounds (the Snakefile's `onstart` switches it off for local
+    runs): a round then comes only at the start and when a job finishes."""
+    reports = sorted(str(p.relative_to(finished))
+                     for p in (finished / "results/reports").glob("*.json"))[:8]
+    out = snakemake(finished, "--verbose", "--forcerun", "validate", "--", *reports)
+    rounds = (out.stdout + out.stderr).count("Resources before job selection")
+    assert 1 <= rounds <= len(reports) + 1, rounds
+
+
 def test_browsable_report(tiny_run):
     snakemake(tiny_run, "--report", "results/report.html")
     html = (tiny_run / "results/report.html").read_text()
