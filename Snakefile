@@ -23,9 +23,9 @@ report: "workflow/report/workflow.rst"
 
 # Snakemake 9 limits job submissions (--max-jobs-per-timespan, 100/1s by default) by re-arming a
 # one-second timer at every scheduling round, and each finished job starts one more such chain
-# of rounds (snakemake/snakemake#3744): by the end of the default study its main process ran
-# about a hundred rounds a second, 12 % of the two cores' time taken from the jobs.  A local
-# run has nothing to limit; a cluster run (the SLURM profile) keeps the limit.
+# of rounds (snakemake/snakemake#3744): a round a second for every job finished so far, which
+# in the default study took 266 s of its 2121 s of CPU from the jobs.  A local run has nothing
+# to limit; a cluster run (the SLURM profile) keeps the limit.
 onstart:
     if workflow.local_exec:
         workflow.scheduler.job_rate_limiter = None
