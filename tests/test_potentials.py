@@ -46,8 +46,27 @@ def brute_force_energy(positions, box, masses, potential):
 @pytest.mark.parametrize("terms", list(COEFFS))
 def test_forces_are_minus_the_energy_gradient(lattice, kernel, terms):
     h = 2.3
-    s = _system(lattice, h)
-    pot = dynamics.DensityPotential(kernel, h, COEFFS[terms], rho0=1.01)
+    _assert_forces_are_minus_the_gradient(
+        dynamics.DensityPotential(kernel, h, COEFFS[terms], rho0=1.01), _system(lattice, h))
+
+
+@pytest.mark.parametrize("lattice", lattices.LATTICES)
+def test_unequal_masses_forces_and_energy(lattice):
+    """m_i and m_j enter each pair differently (ρ_i gets m_j w, F has δρ_i m_j + δρ_j m_i):
+    with unequal masses the forces are still minus the gradient, the energy the brute
+    force's."""
+    s = _system(lattice, 2.7, rms=0.2)
+    s.masses[:] = np.random.default_rng(2).uniform(0.5, 2.0, len(s.masses))
+    pot = dynamics.DensityPotential("smooth", 2.7, COEFFS["all"], rho0=1.0)
+    _assert_forces_are_minus_the_gradient(pot, s)
+    fast, _ = pot.energy_and_forces(s.positions, s.box, s.masses)
+    slow = brute_force_energy(s.positions, s.box, s.masses, pot)
+    for term in potentials.TERMS:
+        assert fast[term] == pytest.approx(slow[term], rel=1e-12)
+
+
+def _assert_forces_are_minus_the_gradient(pot, s):
+    """Central differences of Φ at 8 particles, both axes, against `pot`'s forces."""
     _, force = pot.energy_and_forces(s.positions, s.box, s.masses)
     eps, scale = 1e-6, max(1.0, np.abs(force).max())
     rng = np.random.default_rng(0)
