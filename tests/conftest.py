@@ -13,6 +13,7 @@ import yaml
 from spamcore import config as study_config
 
 ROOT = Path(__file__).resolve().parents[1]
+CORES = 2  # --cores of every workflow run of the tests (`snakemake`)
 TINY_SCENE = {
     "lattice": "hexagonal", "cells": [4, 3], "kernel": "lucy", "h": 3.0, "mass": 1.0,
     "coefficients": {"rho": 1.0, "grad": 0.0}, "rho0": None, "integrator": "rk4",
@@ -132,7 +133,7 @@ def write_config(workdir, config):
 
 def snakemake(workdir, *args, check=True):
     """Run the snakemake of this interpreter's environment in workdir."""
-    cmd = [sys.executable, "-m", "snakemake", "--cores", "2", *args]
+    cmd = [sys.executable, "-m", "snakemake", "--cores", str(CORES), *args]
     result = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True)
     if check and result.returncode != 0:
         raise AssertionError(f"snakemake {args} failed:\n{result.stdout}\n{result.stderr}")

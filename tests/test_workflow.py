@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 import xarray as xr
 from conftest import (
+    CORES,
     MEASURED,
     ROOT,
     TINY_CONFIG,
@@ -286,7 +287,7 @@ def test_an_interrupted_scene_leaves_no_output_and_is_redone(workdir, sig):
     write_config(workdir, config)
     target = "results/data/md/fig5_long.nc"
     # SIGINT as at a terminal: a test runner started in the background inherits it ignored
-    run = subprocess.Popen([sys.executable, "-m", "snakemake", "--cores", "2", target],
+    run = subprocess.Popen([sys.executable, "-m", "snakemake", "--cores", str(CORES), target],
                            cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                            start_new_session=True,
                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
@@ -486,7 +487,7 @@ def test_the_timeline_draws_a_two_thread_job_on_both_cores(finished):
     config["scenes"]["fig5_long"]["cells"] = [45, 40]  # 7200 particles, ~100 000 pairs
     write_config(finished, config)
     scene = typed_scene(**config["scenes"]["fig5_long"])
-    given = min(estimates.scene_threads(scene), 2)
+    given = min(estimates.scene_threads(scene), CORES)
     snakemake(finished, "--rerun-triggers", "mtime", "--forcerun", "study_timeline",
               "--", "results/data/study_timeline.nc")
     with xr.open_dataset(finished / "results/data/study_timeline.nc") as ds:
