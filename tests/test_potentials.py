@@ -59,7 +59,7 @@ def test_unequal_masses_forces_and_energy(lattice):
     s.masses[:] = np.random.default_rng(2).uniform(0.5, 2.0, len(s.masses))
     pot = dynamics.DensityPotential("smooth", 2.7, COEFFS["all"], rho0=1.0)
     _assert_forces_are_minus_the_gradient(pot, s)
-    _assert_energy_is_the_brute_forces(pot, s)
+    _assert_energy_matches_brute_force(pot, s)
 
 
 def _assert_forces_are_minus_the_gradient(pot, s):
@@ -92,11 +92,11 @@ def test_newtons_third_law_and_zero_total_force(lattice):
 @pytest.mark.parametrize("kernel", list(kernels.KERNELS))
 def test_energy_matches_brute_force(lattice, kernel):
     s = _system(lattice, 2.7, rms=0.2)
-    _assert_energy_is_the_brute_forces(
+    _assert_energy_matches_brute_force(
         dynamics.DensityPotential(kernel, 2.7, Coefficients(0.8, 1.2, 0.6), rho0=1.0), s)
 
 
-def _assert_energy_is_the_brute_forces(pot, s):
+def _assert_energy_matches_brute_force(pot, s):
     """Each term of `pot`'s energy equals `brute_force_energy`'s to 1e-12."""
     fast, _ = pot.energy_and_forces(s.positions, s.box, s.masses)
     slow = brute_force_energy(s.positions, s.box, s.masses, pot)
