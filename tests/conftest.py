@@ -131,10 +131,15 @@ def write_config(workdir, config):
     (workdir / "config" / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
 
 
+def snakemake_command(*args):
+    """The command line of this interpreter's environment's snakemake on CORES cores."""
+    return [sys.executable, "-m", "snakemake", "--cores", str(CORES), *args]
+
+
 def snakemake(workdir, *args, check=True):
-    """Run the snakemake of this interpreter's environment in workdir."""
-    cmd = [sys.executable, "-m", "snakemake", "--cores", str(CORES), *args]
-    result = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True)
+    """Run `snakemake_command(*args)` in workdir."""
+    result = subprocess.run(snakemake_command(*args), cwd=workdir, capture_output=True,
+                            text=True)
     if check and result.returncode != 0:
         raise AssertionError(f"snakemake {args} failed:\n{result.stdout}\n{result.stderr}")
     return result

@@ -7,7 +7,6 @@ import os
 import re
 import signal
 import subprocess
-import sys
 import threading
 import time
 from pathlib import Path
@@ -22,6 +21,7 @@ from conftest import (
     TINY_CONFIG,
     assert_same_datasets,
     snakemake,
+    snakemake_command,
     typed_scene,
     write_config,
 )
@@ -287,7 +287,7 @@ def test_an_interrupted_scene_leaves_no_output_and_is_redone(workdir, sig):
     write_config(workdir, config)
     target = "results/data/md/fig5_long.nc"
     # SIGINT as at a terminal: a test runner started in the background inherits it ignored
-    run = subprocess.Popen([sys.executable, "-m", "snakemake", "--cores", str(CORES), target],
+    run = subprocess.Popen(snakemake_command(target),
                            cwd=workdir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                            start_new_session=True,
                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
