@@ -24,8 +24,8 @@ report: "workflow/report/workflow.rst"
 # Snakemake 9 limits job submissions (--max-jobs-per-timespan, 100/1s by default) by re-arming a
 # one-second timer at every scheduling round, and each finished job starts one more such chain
 # of rounds (snakemake/snakemake#3744): a round a second for every job finished so far, which
-# in the default study took 266 s of its 2121 s of CPU from the jobs.  A local run has nothing
-# to limit; a cluster run (the SLURM profile) keeps the limit.
+# takes a sizeable share of the cores from the jobs (benchmarks/HISTORY.md).  A local run has
+# nothing to limit; a cluster run (the SLURM profile) keeps the limit.
 onstart:
     if workflow.local_exec:
         workflow.scheduler.job_rate_limiter = None

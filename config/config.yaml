@@ -101,7 +101,8 @@ lattice_dynamics:
   # Periodic boxes whose zero modes are counted; a box sees the phonons of the zone-boundary
   # points (X, M, K) that its Bloch wavevectors admit.  few_k admits the fewest a rectangular
   # box can (square: no X or M; triangular and honeycomb: one M of three, no K; their boxes
-  # always hold an even number of primitive rows), all_k admits every one.
+  # always hold an even number of primitive rows), all_k admits every one.  A lattice left
+  # out of a label takes its registry entry's box of that label (spamcore/core/lattices.py).
   cells:
     few_k: {square: [9, 9], triangular: [11, 5], hexagonal: [7, 5]}
     all_k: {square: [10, 10], triangular: [12, 6], hexagonal: [12, 6]}
@@ -111,6 +112,7 @@ lattice_dynamics:
 # One model on both sides: the same coefficients, mass, kernel and h (md.h on the h grid).
 stability_map:
   kernels: [lucy, smooth]
+  lattices: [square, triangular, hexagonal]
   coefficients: {rho: 1.0, grad: 1.0}   # a_rho, a_grad of every row; a_curv is swept
   mass: 1.0
   a_curv: [0.1, 0.3, 1.0, 3.0, 10.0]

@@ -106,6 +106,13 @@ properties:
         uniqueItems: true
         items: {$ref: "#/$defs/kernel"}
         default: [lucy, smooth]
+      lattices:
+        description: lattices of the map's rows (theory and MD)
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {$ref: "#/$defs/lattice"}
+        default: [square, triangular, hexagonal]
       coefficients:
         description: a_rho and a_grad of every row (a_curv is swept), for theory and MD alike
         type: object
@@ -136,9 +143,7 @@ properties:
           file names
         type: object
         minProperties: 1
-        default:
-          few_k: {square: [7, 7], triangular: [7, 5], hexagonal: [5, 3]}
-          all_k: {square: [8, 8], triangular: [6, 4], hexagonal: [6, 4]}
+        default: {few_k: {}, all_k: {}}
         propertyNames: {$ref: "#/$defs/name"}
         additionalProperties: {$ref: "#/$defs/cells_per_lattice"}
       md:
@@ -480,9 +485,7 @@ properties:
           are counted; the labels become coordinate values
         type: object
         minProperties: 1
-        default:
-          few_k: {square: [9, 9], triangular: [11, 5], hexagonal: [7, 5]}
-          all_k: {square: [10, 10], triangular: [12, 6], hexagonal: [12, 6]}
+        default: {few_k: {}, all_k: {}}
         propertyNames: {$ref: "#/$defs/name"}
         additionalProperties: {$ref: "#/$defs/cells_per_lattice"}
 $defs:
@@ -498,13 +501,12 @@ $defs:
     type: string
     pattern: "^[A-Za-z0-9_-]{1,64}$"
   cells_per_lattice:
+    description: >-
+      {lattice: [nx, ny]}; a lattice of the section left out takes its registry entry's box of
+      the label (spamcore.core.lattices, `boxes`), if it has one
     type: object
-    additionalProperties: false
-    required: [square, triangular, hexagonal]
-    properties:
-      square: {$ref: "#/$defs/cells"}
-      triangular: {$ref: "#/$defs/cells"}
-      hexagonal: {$ref: "#/$defs/cells"}
+    propertyNames: {$ref: "#/$defs/lattice"}
+    additionalProperties: {$ref: "#/$defs/cells"}
   scene:
     type: object
     additionalProperties: false

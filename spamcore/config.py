@@ -182,6 +182,7 @@ class StabilityMap:
     mass, kernel and h."""
 
     kernels: tuple[str, ...]
+    lattices: tuple[str, ...]
     coefficients: Coefficients
     mass: float
     a_curv: tuple[float, ...]
@@ -511,10 +512,36 @@ def build(kind, value):
     return kind(value)
 
 
+BOXED_SECTIONS = ("lattice_dynamics", "stability_map")  # {label: {lattice: cells}} per section
+
+
+def with_boxes(config):
+    """The validated config with every box of the sections' periodic `cells` given for each of
+    the section's lattices, in the order of its `lattices`: a lattice the config leaves out of
+    a label takes its registry entry's box of that label (`Lattice.boxes`); one whose entry
+    has none is refused, naming the key."""
+    config = copy.deepcopy(config)
+    for section in BOXED_SECTIONS:
+        part = config[section]
+        for label, given in part["cells"].items():
+            boxes = {}
+            for lat in part["lattices"]:
+                default = lattices.lattice(lat).boxes.get(label)
+                if lat not in given and default is None:
+                    raise refusal(f"{section}.cells.{label}.{lat}",
+                                  f"no box for the {lat} lattice: give [nx, ny] (its registry "
+                                  f"entry has boxes for {', '.join(lattices.lattice(lat).boxes)} "
+                                  "only)")
+                boxes[lat] = list(given.get(lat, default))
+            part["cells"][label] = boxes
+    return config
+
+
 def study(raw, schema):
     """The Study of a config (a dict as loaded from YAML): checked value by value, against
-    the schema, built, and checked key against key.  Raises ConfigError."""
-    typed = build(Study, validated(raw, schema))
+    the schema, given its default boxes, built, and checked key against key.  Raises
+    ConfigError."""
+    typed = build(Study, with_boxes(validated(raw, schema)))
     check(typed)
     return typed
 
@@ -703,9 +730,6 @@ def check(study):
     if pairing is not None:
         check_box("pairing_md.cells", pairing.lattice, pairing.cells, pairing.h)
         check_stride("pairing_md.run", pairing.run.steps, pairing.run.stride)
-        if pairing.drop_a_grad is not None and study.free_surfaces is None:
-            raise refusal("pairing_md.drop_a_grad", "needs the free_surfaces section (its "
-                                                    "drops are run once per kernel)")
     if study.pressure_stability is not None:
         check_grid("pressure_stability.h", study.pressure_stability.h)
         check_grid("pressure_stability.rho0_ratio", study.pressure_stability.rho0_ratio)

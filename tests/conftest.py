@@ -50,8 +50,8 @@ TINY_CONFIG = {
         "dispersion_h": 3.0,
         "points_per_segment": 8,
         "coefficients": {"rho": 1.0, "grad": 1.0, "curv": 1.0},
-        "cells": {"odd": {"square": [5, 5], "triangular": [5, 3], "hexagonal": [3, 3]},
-                  "even": {"square": [6, 6], "triangular": [6, 4], "hexagonal": [4, 4]}},
+        "cells": {"few_k": {"square": [5, 5], "triangular": [5, 3], "hexagonal": [5, 3]},
+                  "all_k": {"square": [6, 6], "triangular": [6, 4], "hexagonal": [6, 4]}},
     },
     "stability_map": {
         "kernels": ["lucy", "smooth"],

@@ -88,9 +88,9 @@ def _target(job, scripts):
     target = [str(ROOT / "workflow/scripts" / scripts[job["rule"]])]
     figure = REGISTRY.get(job["wildcards"].get("figure"))
     if job["rule"] == "plot":
-        target.append(figure.module("plot"))
+        target.append(figure.module_name("plot"))
     if job["rule"] == "validate":
-        target.append(figure.module("claims"))
+        target.append(figure.module_name("claims"))
     return target
 
 

@@ -152,7 +152,7 @@ BAD_CONFIGS = {
                                                TINY_CONFIG["stability_map"]["cells"]["few_k"],
                                                "stability_map.cells"),
     "lattice-dynamics cell label with a slash": (("lattice_dynamics", "cells", "a/b"),
-                                                 TINY_CONFIG["lattice_dynamics"]["cells"]["odd"],
+                                                 TINY_CONFIG["lattice_dynamics"]["cells"]["few_k"],
                                                  "lattice_dynamics.cells"),
     "scene name with a trailing newline": (("scenes", "fig4x\n"), TINY_CONFIG["scenes"]["fig4"],
                                            "scenes"),
@@ -189,6 +189,14 @@ BAD_CONFIGS = {
                                                "free_surfaces.drops.a_grad"),
     "slabs without a gradient term": (("free_surfaces", "surface_tension", "a_grad"), [0.0],
                                       "free_surfaces.surface_tension.a_grad"),
+    "a box label the lattice has no default for": (
+        ("lattice_dynamics", "cells"), {"odd": {"square": [5, 5], "triangular": [5, 3]}},
+        "lattice_dynamics.cells.odd.hexagonal"),
+    "a map box label the lattice has no default for": (
+        ("stability_map", "cells"), {"mine": {"square": [7, 7]}},
+        "stability_map.cells.mine.triangular"),
+    "a box for a lattice that is not in the registry": (
+        ("stability_map", "cells", "few_k", "kagome"), [5, 5], "stability_map.cells.few_k"),
 }
 
 
@@ -200,6 +208,20 @@ def test_a_bad_config_is_refused_naming_the_key(case):
     message = str(err.value)
     assert message.startswith(f"config error at '{named}': ")
     assert "\n" not in message
+
+
+def test_a_lattice_left_out_of_a_box_label_takes_its_registry_box():
+    from spamcore.core import lattices
+
+    study = _study(_with(("stability_map", "cells"), {"few_k": {"square": [9, 9]},
+                                                     "all_k": {}}))
+    assert study.stability_map.cells["few_k"] == {
+        "square": (9, 9), "triangular": lattices.lattice("triangular").boxes["few_k"],
+        "hexagonal": lattices.lattice("hexagonal").boxes["few_k"]}
+    assert study.stability_map.cells["all_k"] == {
+        lat: lattices.lattice(lat).boxes["all_k"] for lat in study.stability_map.lattices}
+    only = _study(_with(("stability_map", "lattices"), ["hexagonal"]))
+    assert {lat for boxes in only.stability_map.cells.values() for lat in boxes} == {"hexagonal"}
 
 
 def test_the_refusal_says_what_is_allowed():

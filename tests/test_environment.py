@@ -39,11 +39,21 @@ def test_the_snakefile_asks_for_a_snakemake_version():
     assert tuple(map(int, locked.split(".")[:2])) >= tuple(map(int, wanted.split(".")[:2]))
 
 
-def test_ci_runs_the_readmes_test_command_and_both_install_from_the_lock():
+def _commands():
+    """The README's bash blocks, each as its list of lines."""
     readme = (ROOT / "README.md").read_text()
-    commands = re.findall(r"```bash\n(.+?)\n```", readme)
-    figures = next(c for c in commands if c.endswith("snakemake --cores 2"))
-    tests = next(c for c in commands if c.endswith("pytest"))
-    assert (ROOT / ".ci/run").read_text().strip().splitlines()[-1] == tests
-    for command in (figures, tests):
-        assert "pip install -r requirements.lock && .venv/bin/pip install --no-deps -e ." in command
+    return [block.splitlines() for block in re.findall(r"```bash\n(.+?)\n```", readme, re.S)]
+
+
+def test_ci_runs_the_readmes_test_command_and_every_command_installs_from_the_lock():
+    commands = _commands()
+    figures = next(c for c in commands if c[-1].endswith("snakemake --cores 2"))
+    full = next(c for c in commands if c[-1].endswith(".venv/bin/pytest"))
+    core = next(c for c in commands if c[-1].endswith('pytest -m "not workflow"'))
+    ci = [line for line in (ROOT / ".ci/run").read_text().splitlines()
+          if line and not line.startswith("#")]
+    assert ci == ["set -euo pipefail", 'cd "$(dirname "$0")/.."', *full]
+    lock = "pip install -r requirements.lock && .venv/bin/pip install --no-deps -e ."
+    for command in (figures, full, core):
+        assert any(lock in line for line in command)
+    assert not any("apt-get" in line or "sudo" in line for line in core)  # no root needed

@@ -3,8 +3,9 @@
 import numpy as np
 import pytest
 
-from spamcore.core import lattices, neighbours
-from spamcore.theory import lattice_sums
+from spamcore.core import kernels, lattices, neighbours
+from spamcore.core.potentials import Coefficients
+from spamcore.theory import lattice_dynamics, lattice_sums
 
 NEAREST = {"square": 4, "triangular": 6, "hexagonal": 3}
 
@@ -54,3 +55,48 @@ def test_bad_lattice_and_cells():
         lattices.lattice("kagome")
     with pytest.raises(ValueError, match="cells"):
         lattices.positions("square", 0, 3)
+
+
+def _admitted(name, cells):
+    return sum(n for n, _ in lattices.admitted_points(name, cells).values())
+
+
+@pytest.mark.parametrize("name", lattices.LATTICES)
+def test_an_entrys_default_boxes_admit_what_their_labels_say(name):
+    """few_k admits the fewest zone-boundary points of any box longer than 2h at h = 3 (up
+    to 12 × 12 cells), all_k every one; both are longer than 2h."""
+    lat = lattices.lattice(name)
+    lx, ly = lat.cell
+    for cells in lat.boxes.values():
+        assert min(cells[0] * lx, cells[1] * ly) > 6.0, cells
+    members = sum(len(m) for m in lat.zone_boundary.values())
+    assert _admitted(name, lat.boxes["all_k"]) == members
+    fewest = min(_admitted(name, (nx, ny)) for nx in range(1, 13) for ny in range(1, 13)
+                 if min(nx * lx, ny * ly) > 6.0)
+    assert _admitted(name, lat.boxes["few_k"]) == fewest
+
+
+@pytest.mark.parametrize("name", lattices.LATTICES)
+def test_the_symmetry_path_runs_from_gamma_through_zone_boundary_points(name):
+    lat = lattices.lattice(name)
+    path = lat.symmetry_path
+    assert path[0] == path[-1] == ("Γ", lattices.GAMMA)
+    for label, point in path[1:-1]:
+        assert point in lat.zone_boundary[label], (label, point)
+    b = lattices.reciprocal_vectors(name)
+    for members in lat.zone_boundary.values():  # on the zone boundary: as far from Γ as
+        for f in members:                        # from the nearest other reciprocal point
+            k = lattices.wavevector(name, f)
+            others = [np.linalg.norm(k - (n1 * b[0] + n2 * b[1]))
+                      for n1 in (-1, 0, 1) for n2 in (-1, 0, 1) if (n1, n2) != (0, 0)]
+            assert min(others) == pytest.approx(np.linalg.norm(k), rel=1e-12)
+
+
+@pytest.mark.parametrize("name", lattices.LATTICES)
+def test_the_theorys_premise_holds_on_every_registry_lattice(name):
+    """Every residual vanishes on the square, triangular and honeycomb lattices (by their
+    three- and four-fold site symmetry), so JᵀJ is their Hessian."""
+    for kernel in kernels.KERNELS:
+        for h in (2.0, 3.0, 4.5):
+            assert lattice_dynamics.premise_failure(name, kernel, h,
+                                                    Coefficients(1.0, 1.0, 1.0)) is None

@@ -17,8 +17,8 @@ def test_zone_grid_holds_the_zone_boundary_points_and_not_gamma(lattice):
     k = pressure.zone_grid(lattice, 12)
     assert len(k) == 12 * 12 - 1 and np.all(np.hypot(k[:, 0], k[:, 1]) > 0)
     frac = k @ lattices.lattice(lattice).primitive_vectors.T / (2 * np.pi)
-    for members in lattices.ZONE_BOUNDARY[lattice].values():
-        for m in members:
+    for members in lattices.lattice(lattice).zone_boundary.values():
+        for m in np.array(members, dtype=float):
             assert np.any(np.all(np.isclose(frac, m), axis=1))
 
 

@@ -44,7 +44,8 @@ RUN = config.MapRun(integrator="rk4", dt=0.05, steps=200, stride=100, displaceme
 
 def _map(kernels=("smooth",), md=True, a_curv=(1.0,), cells=CELLS):
     return config.StabilityMap(
-        kernels=kernels, coefficients=Coefficients(1.0, 0.5), mass=1.0, a_curv=a_curv,
+        kernels=kernels, lattices=tuple(cells["few_k"]), coefficients=Coefficients(1.0, 0.5),
+        mass=1.0, a_curv=a_curv,
         h=config.Grid(min=3.0, max=3.0, count=1), cells=cells,
         md=config.MapMD(kernel=kernels[-1], h=3.0, seeds=(1, 2), a_curv=a_curv, run=RUN)
         if md else None)

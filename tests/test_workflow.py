@@ -80,6 +80,25 @@ def _jobs(dry_run_output):
     return sorted(set(re.findall(r"^(?:local)?rule (\w+):", dry_run_output, re.M)) - {"all"})
 
 
+def test_findings_say_every_claim_of_the_run_with_its_numbers_and_why(tiny_run):
+    """findings.md: per figure the counts (the same as validation.md's), then every claim
+    of every report, with the explanation its record carries."""
+    findings = (tiny_run / "results/reports/findings.md").read_text()
+    summary = (tiny_run / "results/reports/validation.md").read_text()
+    counts = re.search(r"(\d+) pass, (\d+) fail, (\d+) not evaluated", summary).groups()
+    assert "| **all** | " + " | ".join(f"**{n}**" for n in counts) + " |" in findings
+    for name, figure in REGISTRY.items():
+        if not figure.claims:
+            continue
+        report = json.loads((tiny_run / f"results/reports/{name}.json").read_text())
+        assert f"## {name}\n" in findings
+        for claim in report["claims"]:
+            assert f"**{claim['status']}** — {claim['claim']}" in findings
+            why = claim["details"].get("why")
+            if why:
+                assert why in findings
+
+
 def test_second_run_does_nothing(tiny_run):
     result = snakemake(tiny_run, "--dry-run")
     assert "Nothing to be done" in result.stdout + result.stderr
@@ -373,7 +392,7 @@ def test_lattice_dynamics_outputs(tiny_run):
         assert ld.frequency.dims == ("lattice", "potential", "k", "branch")
         assert ld.min_nonzero_eigenvalue.attrs["units"]
         assert int(ld.zero_modes.sel(lattice="square", potential="rho_grad", h=3.0,
-                                     cell="odd")) == 2
+                                     cell="few_k")) == 2
     with xr.open_dataset(tiny_run / "results/data/elastic.nc") as el:
         for name in ("C11", "C12", "C44"):
             assert el[name].dims == ("lattice", "potential", "h")

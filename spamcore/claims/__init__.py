@@ -59,3 +59,16 @@ def intervals(x, mask):
     if start is not None:
         runs.append([float(x[start]), float(x[len(mask) - 1])])
     return runs
+
+
+def ranges(x, mask):
+    """'2–2.5, 4' of the x values where mask holds (runs of consecutive grid points), or
+    'none': an interval list in words, for the explanations of claims."""
+    runs = intervals(x, mask)
+    return ", ".join(f"{a:g}" if a == b else f"{a:g}–{b:g}" for a, b in runs) or "none"
+
+
+def listed(words):
+    """'a, b and c': names in a sentence."""
+    words = list(words)
+    return words[0] if len(words) == 1 else ", ".join(words[:-1]) + " and " + words[-1]

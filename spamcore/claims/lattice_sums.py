@@ -6,13 +6,13 @@ returns a list of `Claim`.  Tolerances are fixed here, from the paper's wording.
 
 import numpy as np
 
-from spamcore.claims import Claim, intervals, not_evaluated, order_mask
+from spamcore.claims import Claim, intervals, not_evaluated, order_mask, ranges
 from spamcore.core import kernels
-from spamcore.core.lattices import LATTICES
 from spamcore.theory.lattice_sums import einstein_constant_quadrature
 
 ROUND_OFF = 1e-12  # relative size of "zero" for symmetry results
 INTEGRAL_FORMULA = {"lucy": "90/(7πh⁴)", "smooth": "70/(3πh⁴)"}  # as the paper writes them
+PAPER_LATTICES = ("square", "triangular", "hexagonal")  # the lattices the paper's claims name
 
 
 def _at(ds, h):
@@ -21,8 +21,14 @@ def _at(ds, h):
     return ds.isel(h=k) if abs(ds.h.values[k] - h) < 1e-9 else None
 
 
-def _has(ds, kernel="lucy", lattices=tuple(LATTICES)):
+def _has(ds, kernel="lucy", lattices=PAPER_LATTICES):
     return kernel in ds.kernel.values and all(lat in ds.lattice.values for lat in lattices)
+
+
+def _paper(ds):
+    """ds on the paper's lattices (those of them it holds): a lattice the study adds is
+    drawn, but not tested against the paper's claims."""
+    return ds.sel(lattice=[lat for lat in PAPER_LATTICES if lat in ds.lattice.values])
 
 
 def _order_at(ds, variable, h, order, *, id, claim, kernel="lucy"):
@@ -48,7 +54,7 @@ def _density_error(ds):
     if sel is None or not _has(ds):
         return not_evaluated(id="error_at_h3", claim=claim, expected=expected,
                              tolerance=tolerance, why="needs h = 3 and Lucy × three lattices")
-    errors = np.abs(sel.density.sel(kernel="lucy") - 1.0)
+    errors = np.abs(_paper(sel).density.sel(kernel="lucy") - 1.0)
     largest = float(errors.max())
     details = {str(lat): float(e) for lat, e in zip(errors.lattice.values, errors.values,
                                                      strict=True)}
@@ -78,11 +84,15 @@ def _einstein_order(ds):
     values["integrated"] = lucy.kappa_integrated.values
     mask = order_mask(values, order)
     h = ds.h.values
+    broken = [f"{hi} > {lo} fails for h in {ranges(h, ~(values[hi] > values[lo]))}"
+              for hi, lo in zip(order[:-1], order[1:], strict=True)
+              if not (values[hi] > values[lo]).all()]
     return Claim(id="order", claim=claim, expected=" > ".join(order),
                  measured={"holds at": f"{mask.sum()} of {mask.size} h values",
                            "fails for h in": intervals(h, ~mask)},
                  tolerance="every h of the grid", passed=bool(mask.all()),
-                 details={"holds_for_h": intervals(h, mask)})
+                 details={"holds_for_h": intervals(h, mask),
+                          "why": "; ".join(broken) + ": those curves cross" if broken else ""})
 
 
 def _kappa_at_h3(ds):
@@ -91,8 +101,8 @@ def _kappa_at_h3(ds):
     if sel is None or not _has(ds):
         return not_evaluated(id="kappa_at_h3", claim=claim, expected="0.05", tolerance="±0.005",
                              why="needs h = 3 and Lucy × three lattices")
-    values = {str(lat): float(sel.kappa_einstein.sel(kernel="lucy", lattice=lat))
-              for lat in ds.lattice.values}
+    values = {lat: float(sel.kappa_einstein.sel(kernel="lucy", lattice=lat))
+              for lat in PAPER_LATTICES}
     values["integrated"] = float(sel.kappa_integrated.sel(kernel="lucy"))
     worst = max(values.values(), key=lambda v: abs(v - 0.05))
     return Claim(id="kappa_at_h3", claim=claim, expected="0.05", measured=values,
@@ -112,12 +122,18 @@ def _integral(ds, kernel):
 
 
 def _integrated_resembles_sums(ds):
-    lucy = ds.sel(kernel="lucy")
+    lucy = _paper(ds).sel(kernel="lucy")
     deviation = np.abs(lucy.kappa_einstein / lucy.kappa_integrated - 1.0)
     rel = deviation.max("h")
     within = (deviation <= 0.10).all("lattice").values
     details = {str(lat): float(v) for lat, v in zip(rel.lattice.values, rel.values,
                                                     strict=True)}
+    worst = deviation.where(deviation == deviation.max(), drop=True)
+    why = (f"the integrated estimate is within 10 % of every lattice sum only for h in "
+           f"{ranges(ds.h.values, within)}; it is furthest off for the "
+           f"{worst.lattice.values[0]} lattice at h = {float(worst.h[0]):g}, "
+           f"{float(rel.max()):.0%}, where πh² − 1 = {np.pi * float(worst.h[0]) ** 2 - 1:.0f} "
+           "neighbours stand for the integral") if float(rel.max()) > 0.10 else ""
     return Claim(id="integrated_resembles_sums",
                  claim="The integrated estimate closely resembles the lattice sums for all "
                        "three lattices (largest |κ_lattice/κ_integrated − 1| over the h grid, "
@@ -126,7 +142,7 @@ def _integrated_resembles_sums(ds):
                  measured={"largest": float(rel.max()),
                            "within 10 % for h in": intervals(ds.h.values, within)},
                  tolerance="≤ 0.10 (our reading of 'closely')", passed=float(rel.max()) <= 0.10,
-                 details={"by_lattice": details})
+                 details={"by_lattice": details, "why": why})
 
 
 def fig2_einstein(data):
@@ -142,9 +158,10 @@ def fig2_einstein(data):
 def fig3_bulk_modulus(data):
     """Fig. 3: C11 = C12 and C44 = 0 by symmetry; order of B at h = 2.1."""
     ds = data["lattice_sums"]
-    scale = float(np.abs(ds.C11).max())
-    c11_c12 = float(np.abs(ds.C11 - ds.C12).max()) / scale
-    c44 = float(np.abs(ds.C44).max()) / scale
+    paper = _paper(ds)
+    scale = float(np.abs(paper.C11).max())
+    c11_c12 = float(np.abs(paper.C11 - paper.C12).max()) / scale
+    c44 = float(np.abs(paper.C44).max()) / scale
     tolerance = f"relative to max C11, ≤ {ROUND_OFF:g} (round-off)"
     return [
         Claim(id="C11_equals_C12", claim="C11 = C12 for all three lattices, every h and kernel",

@@ -12,7 +12,6 @@ import numpy as np
 from spamcore.claims import Claim, not_evaluated
 from spamcore.core import analysis
 from spamcore.core.analysis import ENERGY_TOLERANCE, NO_VERDICT_ENERGY_ERROR
-from spamcore.core.lattices import LATTICES
 from spamcore.studies.melting import spread
 from spamcore.theory import lattice_sums
 
@@ -80,13 +79,20 @@ def einstein_periods_claim(ds):
     duration = a["steps"] * a["dt"]
     periods = duration / analysis.einstein_period(kappa, a["mass"])
     nominal = duration / analysis.einstein_period(0.05, a["mass"])
+    ok = abs(periods / 80 - 1) <= 0.10
+    why = "" if ok else (
+        f"the Einstein period 2π(m/κ)^½ is {analysis.einstein_period(kappa, a['mass']):.3g} "
+        f"with the {a['lattice']} lattice's κ = {kappa:.3g} at h = {a['h']:g}, and "
+        f"{analysis.einstein_period(0.05, a['mass']):.3g} with κ = 0.05: t = {duration:g} "
+        f"holds {periods:.0f} and {nominal:.0f} periods; 80 periods would need t = "
+        f"{80 * analysis.einstein_period(0.05, a['mass']):.0f}")
     return Claim(id="einstein_periods",
                  claim=f"κ_Einstein ≃ 0.05 makes {a['steps']} steps of dt = {a['dt']:g} about "
                        "80 Einstein vibrational periods 2π(m/κ)^½",
                  expected="80",
                  measured={"periods (lattice-sum κ)": periods, "kappa": kappa,
                            "periods (κ = 0.05)": nominal},
-                 tolerance="±10 %", passed=abs(periods / 80 - 1) <= 0.10)
+                 tolerance="±10 %", passed=ok, details={"why": why})
 
 
 def _run(data, scene, paper):
@@ -174,11 +180,30 @@ def _curvature_run(lattice, with_c, without, threshold):
                      details={"why": f"energy error above {NO_VERDICT_ENERGY_ERROR:g}: "
                                      "integrator failure"})
     return Claim(id=id, claim=claim, expected=expected, measured=measured, tolerance=tolerance,
-                 passed=np.isnan(times["with curvature"]) and not np.isnan(times["without"]))
+                 passed=np.isnan(times["with curvature"]) and not np.isnan(times["without"]),
+                 details={"why": _curvature_why(lattice, times["with curvature"],
+                                                times["without"])})
 
 
-def fig8_curvature_md(data, threshold):
+def _curvature_why(lattice, with_c, without):
+    """Why a curvature run does not show Φ_∇∇ρ stabilising the lattice ('' when it does)."""
+    if np.isnan(with_c) and not np.isnan(without):
+        return ""
+    if np.isnan(with_c):
+        return (f"the {lattice} lattice does not melt without Φ_∇∇ρ either, so this run "
+                "cannot tell what the curvature term adds")
+    if np.isnan(without):
+        return (f"with Φ_∇∇ρ the {lattice} lattice melts at t = {with_c:g}, without it never "
+                "within the run: the curvature term destabilises it")
+    if with_c < without:
+        return (f"with Φ_∇∇ρ the {lattice} lattice melts at t = {with_c:g}, sooner than "
+                f"without it (t = {without:g}): the curvature term does not stabilise it")
+    return (f"with Φ_∇∇ρ the {lattice} lattice melts at t = {with_c:g}, later than without "
+            f"it (t = {without:g}): the curvature term delays melting but does not stop it")
+
+
+def fig8_curvature_md(data, threshold, lattices):
     """Fig. 8: with Φ_∇∇ρ each lattice survives the fig5_long run length; without, it melts.
     Single runs (seed 1) of the scenes fig8_<lattice> and fig8_<lattice>_nocurv."""
     return [_curvature_run(lat, data.get(f"md/fig8_{lat}"), data.get(f"md/fig8_{lat}_nocurv"),
-                           threshold) for lat in LATTICES]
+                           threshold) for lat in lattices]

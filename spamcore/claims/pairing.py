@@ -7,6 +7,7 @@ Input: the Datasets of `studies.pairing.study` and `theory.transforms.sweep`.
 import numpy as np
 
 from spamcore.claims import Claim
+from spamcore.theory import lattice_sums
 from spamcore.theory.pressure import UNSTABLE
 
 
@@ -58,9 +59,35 @@ def fig17_pairing(data):
                            "(mean over seeds)" for k, neg in negative.items() if neg},
               tolerance=where,
               passed=all(float(at_strongest.sel(kernel=k).max()) > 0
-                         for k, neg in negative.items() if neg)),
+                         for k, neg in negative.items() if neg),
+              details={"why": _lobes_why(ds, tr, negative, at_strongest)}),
         *drop_claims(ds, negative),
     ]
+
+
+def _lobe(tr, kernel):
+    """(first kh where ŵ < 0, the deepest ŵ, the kh there) of a kernel's transform."""
+    t = tr.transform.sel(kernel=kernel)
+    deepest = int(np.argmin(t.values))
+    return float(tr.first_negative_kh.sel(kernel=kernel)), float(t[deepest]), float(t.kh[deepest])
+
+
+def _lobes_why(ds, tr, negative, at_strongest):
+    """Where the negative lobes of the kernels that do not pair fall, and how deep they are,
+    beside those that do ('' when every one pairs)."""
+    lobes = {k: _lobe(tr, k) for k, neg in negative.items() if neg}
+    silent = [k for k in lobes if float(at_strongest.sel(kernel=k).max()) == 0]
+    if not silent:
+        return ""
+    words = "; ".join(f"{k}: ŵ < 0 from kh = {a:.4g}, deepest {d:.2g} at kh = {x:.3g}"
+                      + ("" if k in silent else " (pairs)") for k, (a, d, x) in lobes.items())
+    shallowest = min(lobes, key=lambda k: -lobes[k][1])
+    lattice = ds.attrs["lattice"]
+    return (f"{', '.join(silent)} do{'es' if len(silent) == 1 else ''} not pair although "
+            f"ŵ turns negative ({words}; ŵ(0) = 1); the {lattice} lattice's shortest "
+            f"reciprocal vector sits at |G| h = {float(tr.reciprocal_kh.sel(lattice=lattice)):.4g}"
+            + (f"; {shallowest}'s lobe is the shallowest" if shallowest in silent else "")
+            + ": that ŵ turns negative somewhere does not decide pairing")
 
 
 def drop_claims(ds, negative):
@@ -69,6 +96,7 @@ def drop_claims(ds, negative):
     if "drop_clusters" not in ds:
         return []
     clusters = {k: int(ds.drop_clusters.sel(kernel=k)) for k in negative}
+    passed = all(c == 1 for k, c in clusters.items() if not negative[k])
     return [Claim(id="drops_stay_one_body_without_negative_transform",
                   claim="(our check) fig14's clumps come from pairing: with a kernel whose "
                         "Fourier transform is positive the drop ends as one body",
@@ -79,4 +107,17 @@ def drop_claims(ds, negative):
                             for k in clusters},
                   tolerance=f"fig14's drop ({ds.attrs['drop_particles']} particles) at "
                             f"a_grad = {ds.attrs['drop_a_grad']:g}; bonds < 1.5 b",
-                  passed=all(c == 1 for k, c in clusters.items() if not negative[k]))]
+                  passed=passed, details={"why": "" if passed else _clumps_why(ds, clusters)})]
+
+
+def _clumps_why(ds, clusters):
+    """The coincident-clump count N m w(0)/ρ0 of each kernel beside the clumps found."""
+    a = ds.attrs
+    n = int(a["drop_particles"])
+    predicted = {k: lattice_sums.coincident_clumps(n, a["drop_lattice"], k, a["drop_h"])
+                 for k in clusters}
+    return ("with a free surface the particles close up into clumps whatever the sign of ŵ: "
+            "the density potential has no repulsive core, and k particles at one point have "
+            "the density k m w(0), so N particles at ρ0 make N m w(0)/ρ0 coincident clumps; "
+            "predicted (found): " + ", ".join(f"{k} {predicted[k]:.1f} ({c})"
+                                              for k, c in clusters.items()))

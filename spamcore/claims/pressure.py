@@ -9,17 +9,11 @@ Input: the Datasets of `theory.pressure.sweep` and `theory.transforms.sweep`.
 
 import numpy as np
 
-from spamcore.claims import Claim, intervals, not_evaluated
+from spamcore.claims import Claim, not_evaluated, ranges
 from spamcore.core import kernels, lattices
 from spamcore.theory import pressure, transforms
 
 IMAGES = 2  # k + n₁b₁ + n₂b₂ with |n| ≤ IMAGES: the images where ŵ may be negative
-
-
-def _ranges(h, mask):
-    """'2–2.5, 4' of the h values where mask holds (runs of consecutive grid points)."""
-    runs = intervals(h, mask)
-    return ", ".join(f"{a:g}" if a == b else f"{a:g}–{b:g}" for a, b in runs) or "none"
 
 
 def _compressed(ds):
@@ -30,7 +24,7 @@ def freezing_claim(ds):
     """Φ_ρ: at which h does every compression of the sweep freeze the lattice?"""
     comp = _compressed(ds).sel(potential="rho")
     frozen = (comp.verdict == pressure.FROZEN).all("rho0_ratio")
-    measured = {f"{k} {lat}": "frozen at h = " + _ranges(ds.h.values,
+    measured = {f"{k} {lat}": "frozen at h = " + ranges(ds.h.values,
                                                         frozen.sel(kernel=k, lattice=lat).values)
                 for k in ds.kernel.values for lat in ds.lattice.values}
     return Claim(id="compression_freezes_the_density_potential",
@@ -81,7 +75,8 @@ def dehnen_aly_claims(ds):
     lows = lowest_transforms(at["kernel"], at["lattice"], ks, at["h"])
     explained, points = sum(low < 0 for low in lows), len(lows)
     positive = [k for k in ds.kernel.values if kernels.kernel(str(k)).positive_definite]
-    bad = {f"{k} {lat} {pot}": "unstable under compression at h = " + _ranges(
+    at_positive = unstable.sel(kernel=positive)
+    bad = {f"{k} {lat} {pot}": "unstable under compression at h = " + ranges(
                ds.h.values, unstable.sel(kernel=k, lattice=lat, potential=pot).any(
                    "rho0_ratio").values)
            for k in positive for lat in ds.lattice.values for pot in ds.potential.values
@@ -93,15 +88,28 @@ def dehnen_aly_claims(ds):
               expected="ŵ(|k + G| h) < 0 at an image of every unstable wavevector",
               measured=f"{explained} of {points} unstable compressed points",
               tolerance=f"images |n₁|, |n₂| ≤ {IMAGES}",
-              passed=explained == points),
+              passed=explained == points,
+              details={"why": f"{points - explained} of the {points} unstable compressed "
+                              "points have ŵ ≥ 0 at every image of their unstable "
+                              "wavevector. " + STRESS_TERM if explained < points else ""}),
         Claim(id="positive_transform_kernels_never_unstable",
               claim="A kernel with ŵ > 0 everywhere (the Wendland functions) has no negative "
                     "modes at any compression",
               expected="no unstable compressed point for " + ", ".join(map(str, positive)),
               measured=bad or "none unstable",
               tolerance=f"zone grid of {ds.attrs['zone_points']}² wavevectors",
-              passed=not bad),
+              passed=not bad,
+              details={"why": f"the kernels with ŵ > 0 are unstable at "
+                              f"{int(at_positive.sum())} of their {at_positive.size} compressed "
+                              "points. " + STRESS_TERM if bad else ""}),
     ]
+
+
+STRESS_TERM = ("Compression acts through the stress term a_ρ(ρ_s − ρ0) S(k) of D(k), and by "
+               "Poisson summation S(k) ∝ Σ_G [(k + G)(k + G)ᵀ ŵ(|k + G|) − G Gᵀ ŵ(|G|)]: the "
+               "reciprocal-vector terms subtract, so a positive ŵ(G) destabilises Φ_ρ's zero "
+               "branch too, and a compressed lattice freezes only where ŵ(G) is small or "
+               "negative (the h of fig16's green bands).")
 
 
 PAPER_CURVATURE_KERNEL = "smooth"  # the paper's function for its curvature runs

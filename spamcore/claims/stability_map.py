@@ -10,7 +10,15 @@ import numpy as np
 
 from spamcore.claims import Claim
 from spamcore.core.analysis import NO_VERDICT_ENERGY_ERROR
-from spamcore.studies.stability import NO_VERDICT, NOT_RUN, SOFT, STABLE, UNSTABLE, VERDICT_LABELS
+from spamcore.studies.stability import (
+    NO_THEORY,
+    NO_VERDICT,
+    NOT_RUN,
+    SOFT,
+    STABLE,
+    UNSTABLE,
+    VERDICT_LABELS,
+)
 
 
 def _verdicts(cells, md):
@@ -19,6 +27,10 @@ def _verdicts(cells, md):
 
 def explain(ld, el, md, cells, ds, lattice):
     """Words for a disagreement between theory (LD per cell + elastic) and MD (per cell)."""
+    if el == NO_THEORY:
+        return ("theory gives no verdict: a residual of the potential (∇ρ, or A and B of the "
+                f"curvature term) does not vanish on the perfect {lattice} lattice, so JᵀJ is "
+                "not its Hessian")
     if NO_VERDICT in md:
         return (f"MD gives no verdict: an energy error above {NO_VERDICT_ENERGY_ERROR:g} "
                 "(integrator failure)")
@@ -57,13 +69,15 @@ def agreement(ds, lattice, combination, cells):
     measured = {**{f"LD {c}": VERDICT_LABELS[v] for c, v in zip(cells, ld, strict=True)},
                 "elastic": VERDICT_LABELS[el],
                 **{f"MD {c}": VERDICT_LABELS[v] for c, v in zip(cells, md, strict=True)}}
-    details = {} if agree else {"why": explain(ld, el, md, cells, ds, lattice)}
+    decided = agree and el != NO_THEORY
+    details = {} if decided else {"why": explain(ld, el, md, cells, ds, lattice)}
     return Claim(id=f"agree_{lattice}_{combination.replace(' ', '_')}",
                  claim=f"{lattice}, {combination}, {kernel}, h = {ds.h.values[k]:g}: lattice "
                        "dynamics, elastic theory and MD of the same model agree on stability",
                  expected="same verdict", measured=measured,
                  tolerance="theory stable ⇔ no MD seed melts",
-                 passed=None if NO_VERDICT in md else agree, details=details)
+                 passed=None if NO_VERDICT in md or el == NO_THEORY else agree,
+                 details=details)
 
 
 def fig7_stability_map(data):

@@ -7,6 +7,7 @@ Inputs: `data["surface_tension"]` and `data["drops"]`, the Datasets of `studies.
 import numpy as np
 
 from spamcore.claims import Claim
+from spamcore.theory import lattice_sums
 
 GAMMA_FLOOR = 1e-6  # |γ| below this is no surface tension (relaxations reach ~1e-9 forces)
 THICKNESS_TOLERANCE = 0.10  # γ of the doubled slab within 10 % of γ
@@ -120,16 +121,42 @@ def fig14_drops(data):
               measured={"clusters at the end": final,
                         "particles": int(ds.attrs["n_particles"])},
               tolerance="exactly 1", passed=all(c == 1 for c in final.values()),
-              details={"why": "the particles merge into clumps (pairs and larger) that sit "
-                              "apart" if any(c > 1 for c in final.values()) else ""}),
+              details={"why": _clumps_why(ds, final) if any(c > 1 for c in final.values())
+                       else ""}),
         laplace_claim(ds),
     ]
+
+
+def _clumps_why(ds, final):
+    """What the clumps are: Φ_ρ has no repulsive core, and coincident particles reach ρ0."""
+    a = ds.attrs
+    predicted = lattice_sums.coincident_clumps(int(a["n_particles"]), a["lattice"],
+                                               a["kernel"], a["h"], a["mass"])
+    return ("the particles merge into clumps that sit apart: the density potential has no "
+            "repulsive core, and k particles at one point have the density k m w(0), which "
+            f"is ρ0 for k = {int(a['n_particles']) / predicted:.3g} ({a['kernel']}, h = "
+            f"{a['h']:g}), so the zero-energy state of these "
+            f"{int(a['n_particles'])} particles has about {predicted:.1f} coincident "
+            "clumps; found: "
+            + ", ".join(f"{n} ({k})" for k, n in final.items()))
+
+
+def laplace_why(f, gamma, dp, laplace):
+    """Why Δp does not follow γ/R: its trend in 1/R and its size against γ/R."""
+    ratio = dp / laplace
+    trend = ("falls as 1/R grows" if f < 0 else
+             f"rises with 1/R at {f / gamma:.2g} times γ")
+    return (f"Δp is {dp.min():.2g}–{dp.max():.2g} and {trend} (slope f = {f:.3g}, γ = "
+            f"{gamma:.3g}), {ratio.min():.2g}–{ratio.max():.2g} times γ/R: the relaxed discs "
+            "stay crystalline (T = 0), and in a solid the pressure jump is set by the surface "
+            "stress, not by the surface energy γ (Shuttleworth)")
 
 
 def laplace_claim(ds):
     """Δp = f/R + c fitted over the discs; Laplace's law in 2D: f = γ (and c = 0)."""
     f, c = np.polyfit(1.0 / ds.radius.values, ds.pressure_jump.values, 1)
     gamma = float(ds.laplace_surface_energy)
+    passed = bool(abs(f / gamma - 1.0) <= LAPLACE_TOLERANCE) if gamma > 0 else None
     return Claim(id="laplace_law",
                  claim="the pressure jump across a drop's surface is Δp = γ/R (Laplace, 2D)",
                  expected="slope f of Δp against 1/R equals the slab's γ",
@@ -138,4 +165,7 @@ def laplace_claim(ds):
                            "gamma / R": ds.laplace_pressure.values,
                            "residual force": ds.laplace_residual_force.values},
                  tolerance=f"f/γ within 1 ± {LAPLACE_TOLERANCE:.0%}",
-                 passed=abs(f / gamma - 1.0) <= LAPLACE_TOLERANCE if gamma > 0 else None)
+                 passed=passed,
+                 details={"why": laplace_why(f, gamma, ds.pressure_jump.values,
+                                             ds.laplace_pressure.values)
+                          if passed is not None and not passed else ""})

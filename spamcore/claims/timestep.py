@@ -12,7 +12,6 @@ from spamcore.core import integrators
 from spamcore.studies.timestep import PAPER_CHOICE, order
 
 LIMIT_TOLERANCE = 0.10  # measured / estimated largest stable dt within 1 ± 10 %
-ENERGY_ORDER = {"rk4": 4.0, "verlet": 2.0, "rk2": 3.0}  # slope of the energy error against dt
 ORDER_TOLERANCE = 0.3
 TIE = 0.10  # costs within 10 % of the lowest: no winner among them
 
@@ -66,10 +65,9 @@ def order_claims(ds):
     for integ in ds.integrator.values:
         slopes = {str(s): order(ds.dt.values, ds.energy_error.sel(integrator=integ, scene=s))
                   for s in ds.scene.values}
-        expected = ENERGY_ORDER.get(str(integ))
-        if expected is None:
-            continue
-        if integ == "rk4":
+        entry = integrators.integrator(str(integ))
+        expected = entry.energy_order
+        if not entry.energy_order_exact:
             ok = all(v >= expected - ORDER_TOLERANCE for v in slopes.values())
             text, tol = f"at least {expected:g}", f"≥ {expected - ORDER_TOLERANCE:g}"
         else:

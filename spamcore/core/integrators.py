@@ -32,20 +32,25 @@ from spamcore.core.registry import lookup, numbered
 @dataclass(frozen=True)
 class Integrator:
     """A time integrator: force evaluations per step, the largest stable ω dt on an
-    oscillator (None: no stable interval), and its colour and marker in figures."""
+    oscillator (None: no stable interval), the slope of its largest energy error against dt
+    (`energy_order`; a lower bound where `energy_order_exact` is False: RK4's error falls
+    faster than dt⁴ where the forces are smooth enough), and its colour and marker in
+    figures."""
 
     name: str
     evaluations: int
     stability_boundary: float | None
     colour: str
     marker: str
+    energy_order: float
+    energy_order_exact: bool = True
     id: int = -1  # set by the registry: the integrator's number in numba code
 
 
 INTEGRATORS = numbered(
-    Integrator("rk4", 4, 2.0 * np.sqrt(2.0), "tab:blue", "o"),
-    Integrator("verlet", 1, 2.0, "tab:orange", "s"),
-    Integrator("rk2", 2, None, "tab:purple", "^"),
+    Integrator("rk4", 4, 2.0 * np.sqrt(2.0), "tab:blue", "o", 4.0, energy_order_exact=False),
+    Integrator("verlet", 1, 2.0, "tab:orange", "s", 2.0),
+    Integrator("rk2", 2, None, "tab:purple", "^", 3.0),
 )
 RK4, VERLET, RK2 = (INTEGRATORS[name].id for name in ("rk4", "verlet", "rk2"))
 OK, NONFINITE, ENERGY_EXPLODED = 0, 1, 2
@@ -74,7 +79,7 @@ def _needs_rebuild(pos, vel, ref, box, dt, skin):
 @njit(cache=True)
 def _kick(vel, force, inv_m, c):
     """v += c F/m, in place, without the temporary arrays of the array expression (which,
-    at 12 288 particles, are fresh pages each step: 7–11 % of a velocity-Verlet step)."""
+    for a large scene, are fresh pages each step)."""
     for k in range(vel.shape[0]):
         for d in range(2):
             vel[k, d] += c * force[k, d] * inv_m[k, 0]

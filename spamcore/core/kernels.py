@@ -32,11 +32,12 @@ r = h (the crossings of fig9's energy study); the B-splines are also only C2 (M4
 
 A `Kernel` holds its numba function (w, w′, w″, w‴) of (r, h), its integrated Einstein
 constant, its continuity and its label and colour for figures.  To add a weight function,
-write its numba function and add its entry to `KERNELS`: the numba dispatches `derivatives`
-and `by_kernel`, the sweeps, the config check and the figures all read the registry.  LLVM
-inlines a kernel into the pair loops by itself unless it is long; one it leaves as a call
-per pair (M6) is marked `inline="always"` — not every kernel, which would add 6 s to a cold
-compile for nothing (see `m6`; `benchmarks/forces.py` shows a kernel that lags the others).
+write its numba function and add its entry to `KERNELS` (docs/extending.md): the numba
+dispatches `derivatives` and `by_kernel`, the sweeps, the config check and the figures all
+read the registry.  LLVM inlines a kernel into the pair loops by itself unless it is long;
+one it leaves as a call per pair (M6) is marked `inline="always"` — not every kernel, which
+would lengthen a cold compile for nothing (see `m6`; `benchmarks/forces.py` shows a kernel
+that lags the others).
 """
 
 import inspect
@@ -120,8 +121,8 @@ def m6(r, h):
     w‴ = c/h³(−14580a² + 9720b² − 24300e²).
 
     Inlined into its callers by numba (`inline="always"`): LLVM's own inliner, which takes
-    the other kernels into the pair loops, leaves this longest one out, and calling it per
-    pair cost 10 % of its forces.
+    the other kernels into the pair loops, leaves this longest one out, and a call per pair
+    slows its forces.
     """
     ih = 1.0 / h
     q = r * ih
@@ -185,6 +186,9 @@ def wendland_c6(r, h):
     )
 
 
+# a new weight function's numba function goes here (docs/extending.md)
+
+
 @dataclass(frozen=True)
 class Kernel:
     """A weight function: its numba (w, w′, w″, w‴)(r, h), κ πh⁴ of the integrated Einstein
@@ -226,6 +230,7 @@ KERNELS = numbered(
     Kernel("wendland_c6", wendland_c6, einstein_integral=4974684.0 / 79135.0, continuity=7,
            label="Wendland C6", colour="tab:brown", linestyle=(0, (3, 1, 1, 1, 1, 1)),
            positive_definite=True),
+    # a new weight function's entry goes here (docs/extending.md)
 )
 
 
@@ -265,7 +270,7 @@ def _evaluate(function, r, h):
 derivatives = by_kernel(_evaluate)
 derivatives.__doc__ = ("(w, w′, w″, w‴) at distance r of the kernel numbered kid (numba; "
                        "inlined into its callers, so that their loops see the kernel's "
-                       "arithmetic: 3-15 % faster forces).")
+                       "arithmetic).")
 
 
 @njit(cache=True)

@@ -1,4 +1,4 @@
-"""Perfect two-dimensional lattices at number density 1.
+"""Perfect two-dimensional lattices at number density 1: one registry entry each.
 
 Each lattice is given by a rectangular conventional cell (lx × ly, holding `basis`
 sites) and by its primitive cell (vectors a1, a2 and the primitive basis):
@@ -8,23 +8,35 @@ sites) and by its primitive cell (vectors a1, a2 and the primitive basis):
 * hexagonal:   the honeycomb, bond b = (4/(3√3))^½ (three nearest neighbours), two sites
   per primitive cell.
 
-Areas are chosen so that (sites per cell)/(cell area) = 1.  `LATTICES` is the registry
-(one entry per lattice, with its colour and line style in figures).  A periodic box of
-nx × ny cells has the Bloch wavevectors of `allowed_wavevectors`; `admitted_points` says
-which of the lattice's zone-boundary points (`ZONE_BOUNDARY`) are among them, i.e. whose
-phonons the box can hold.
+Areas are chosen so that (sites per cell)/(cell area) = 1.  `LATTICES` is the registry: an
+entry holds everything a study needs of its lattice — the sites, the zone-boundary points
+(every member of each star, as fractions of the reciprocal vectors b1, b2), the
+high-symmetry path of the phonon dispersion, the default periodic boxes of the stability
+sweeps and the colour, line style and marker of its curves — so that a new lattice is one
+entry (docs/extending.md).  A periodic box of nx × ny cells has the Bloch wavevectors of
+`allowed_wavevectors`; `admitted_points` says which zone-boundary points are among them,
+i.e. whose phonons the box can hold.
 """
 
+import math
 from dataclasses import dataclass
+from fractions import Fraction
 
 import numpy as np
 
 from spamcore.core.registry import lookup
 
+F = Fraction
+GAMMA = (F(0), F(0))
+
 
 @dataclass(frozen=True)
 class Lattice:
-    """A periodic lattice: rectangular cell, its basis, and the primitive description."""
+    """A periodic lattice: its rectangular cell and basis, the primitive description, its
+    zone-boundary points {label: (member, ...)} and symmetry path ((label, point), ...) in
+    units of the reciprocal vectors, its default periodic `boxes` {label: (nx, ny)} (few_k:
+    admitting the fewest zone-boundary points a rectangular box can, all_k: every one; both
+    longer than 2h at h = 3), and its style in figures."""
 
     name: str
     cell: tuple  # (lx, ly) of the rectangular conventional cell
@@ -33,8 +45,18 @@ class Lattice:
     primitive_basis: np.ndarray  # (nbp, 2) site positions in the primitive cell
     nearest_neighbour_distance: float
     sublattice: tuple  # primitive-basis index of each rectangular-cell basis site
+    zone_boundary: dict  # {point: ((f1, f2), ...)}: k = f1 b1 + f2 b2, every member of a star
+    symmetry_path: tuple  # ((label, (f1, f2)), ...): the dispersion's path, Γ to Γ
+    boxes: dict  # {label: (nx, ny)}: default periodic boxes of the stability sweeps
     colour: str = "k"  # in figures
     linestyle: str = "-"
+    marker: str = "o"
+    label: str = ""  # in captions (the name when empty)
+
+    @property
+    def words(self):
+        """The lattice in captions: its label, or its name."""
+        return self.label or self.name
 
     def __post_init__(self):
         for name in ("basis", "primitive_vectors", "primitive_basis"):
@@ -56,9 +78,22 @@ def _square():
         np.array([[0.0, 0.0]]),
         a,
         (0,),
+        zone_boundary={"X": ((F(1, 2), F(0)), (F(0), F(1, 2))), "M": ((F(1, 2), F(1, 2)),)},
+        symmetry_path=(("Γ", GAMMA), ("X", (F(1, 2), F(0))), ("M", (F(1, 2), F(1, 2))),
+                       ("Γ", GAMMA)),
+        boxes={"few_k": (7, 7), "all_k": (8, 8)},
         colour="tab:blue",
         linestyle="-",
+        marker="o",
     )
+
+
+# The triangular Bravais lattice's three M and two K points (b1, b2 at 120°), and its path
+# Γ–M–K–Γ; the honeycomb shares them (the same Bravais lattice).
+HEXAGONAL_ZONE = {"M": ((F(1, 2), F(0)), (F(0), F(1, 2)), (F(1, 2), F(1, 2))),
+                  "K": ((F(2, 3), F(1, 3)), (F(1, 3), F(2, 3)))}
+HEXAGONAL_PATH = (("Γ", GAMMA), ("M", (F(0), F(1, 2))), ("K", (F(2, 3), F(1, 3))),
+                  ("Γ", GAMMA))
 
 
 def _triangular():
@@ -72,8 +107,12 @@ def _triangular():
         np.array([[0.0, 0.0]]),
         a,
         (0, 0),
+        zone_boundary=HEXAGONAL_ZONE,
+        symmetry_path=HEXAGONAL_PATH,
+        boxes={"few_k": (7, 5), "all_k": (6, 4)},
         colour="tab:orange",
         linestyle="--",
+        marker="^",
     )
 
 
@@ -89,12 +128,22 @@ def _hexagonal():
         np.array([[0.0, 0.0], [0.0, b]]),
         b,
         (0, 1, 0, 1),  # A sites have their B neighbour at +b in y
+        zone_boundary=HEXAGONAL_ZONE,
+        symmetry_path=HEXAGONAL_PATH,
+        boxes={"few_k": (5, 3), "all_k": (6, 4)},
         colour="tab:green",
         linestyle="-.",
+        marker="s",
+        label="hexagonal (honeycomb)",
     )
 
 
-LATTICES = {lat.name: lat for lat in (_square(), _triangular(), _hexagonal())}
+LATTICES = {lat.name: lat for lat in (
+    _square(),
+    _triangular(),
+    _hexagonal(),
+    # a new lattice's entry goes here (docs/extending.md)
+)}
 
 
 def lattice(name):
@@ -146,15 +195,18 @@ def allowed_wavevectors(name, cells):
     return k[np.sort(first)]
 
 
-# The zone-boundary points of each lattice, every member of a star, in units of the
-# reciprocal vectors b1, b2 (`reciprocal_vectors`): the square lattice's X and M; the
-# triangular and honeycomb lattices' three M and two K (b1, b2 at 120°).
-ZONE_BOUNDARY = {
-    "square": {"X": ((0.5, 0.0), (0.0, 0.5)), "M": ((0.5, 0.5),)},
-    "triangular": {"M": ((0.5, 0.0), (0.0, 0.5), (0.5, 0.5)),
-                   "K": ((2 / 3, 1 / 3), (1 / 3, 2 / 3))},
-}
-ZONE_BOUNDARY["hexagonal"] = ZONE_BOUNDARY["triangular"]  # the same Bravais lattice
+def wavevector(name, fractions):
+    """The Cartesian wavevector f1 b1 + f2 b2 of fractions (f1, f2) of the reciprocal vectors,
+    computed as (n1 b1 + n2 b2)/d over the fractions' common denominator d."""
+    d = math.lcm(*(F(f).denominator for f in fractions))
+    b1, b2 = reciprocal_vectors(name)
+    n1, n2 = (int(F(f) * d) for f in fractions)
+    return (n1 * b1 + n2 * b2) / d
+
+
+def symmetry_points(name):
+    """{label: Cartesian wavevector} of the points of the lattice's symmetry path."""
+    return {label: wavevector(name, point) for label, point in lattice(name).symmetry_path}
 
 
 def admitted_points(name, cells):
@@ -165,9 +217,9 @@ def admitted_points(name, cells):
     frac = allowed_wavevectors(name, cells) @ lattice(name).primitive_vectors.T
     frac = frac / (2 * np.pi)
     out = {}
-    for point, members in ZONE_BOUNDARY[name].items():
+    for point, members in lattice(name).zone_boundary.items():
         hit = [np.any(np.all(np.abs((frac - m + 0.5) % 1.0 - 0.5) < 1e-9, axis=1))
-               for m in np.array(members)]
+               for m in np.array(members, dtype=np.float64)]
         out[point] = (int(sum(hit)), len(members))
     return out
 

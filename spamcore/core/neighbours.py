@@ -28,10 +28,11 @@ def check_box(box, cutoff):
 def minimum_image(d, length):
     """d − L round(d/L): the periodic image of a separation closest to zero (elementwise:
     separation vectors (…, 2) against a box (2,) broadcast).  Written with 1/L, which a
-    numba loop over pairs computes once when L is a local: a division per pair costs 10 %
-    of the force evaluation.  Compiled (or loaded from the cache) at its first call, for the
-    argument types of that call: importing the module, as the workflow does to build its
-    DAG, starts no compiler (a signature given here cost each import ~0.5 s)."""
+    numba loop over pairs computes once when L is a local: a division per pair would cost a
+    visible part of the force evaluation.  Compiled (or loaded from the cache) at its first
+    call, for the argument types of that call: importing the module, as the workflow does to
+    build its DAG, starts no compiler (a signature given here would compile at every
+    import)."""
     return d - length * np.floor(d * (1.0 / length) + 0.5)
 
 
@@ -127,7 +128,7 @@ def _fill_pairs(pos, box, cutoff, cells, xs, ys, room, ii, jj, first, count):
         for ox in offx:
             for oy in offy:
                 c = _neighbour_cell(cx, cy, ox, oy, ncx, ncy)
-                # unsigned s: indexing needs no test for negative indices (15 % faster)
+                # unsigned s: indexing needs no test for negative indices
                 begin, end = np.uint64(start[c]), np.uint64(start[c + 1])
                 while begin < end and order[begin] <= i:  # a cell's j ascend: skip j ≤ i
                     begin += np.uint64(1)
@@ -146,7 +147,7 @@ def _fill_pairs(pos, box, cutoff, cells, xs, ys, room, ii, jj, first, count):
 def _grown(pairs, count):
     """A twice as long array holding the first `count` entries of `pairs`."""
     out = np.empty(2 * pairs.size, dtype=pairs.dtype)
-    for k in range(count):  # a loop: the slice copy's shape check took 2.5 s to compile
+    for k in range(count):  # a loop: the slice copy's shape check is slow to compile
         out[k] = pairs[k]
     return out
 
@@ -155,8 +156,7 @@ def _grown(pairs, count):
 def pair_list(positions, box, cutoff):
     """Index arrays (i, j), i < j, of all pairs with minimum-image distance r_ij < cutoff;
     positions (N, 2) and box (2,) float64 arrays.  The indices are unsigned 32-bit: half
-    the bytes of int64 to write here and to read in every force evaluation (a pair list
-    0.58-0.93 of the time at 250-59 904 particles, Φ_ρ 8 % faster at 59 904).
+    the bytes of int64 to write here and to read in every force evaluation.
 
     Cost O(N), one pass: particles are binned into cells no shorter than the cutoff and
     only neighbouring cells are searched.  The arrays are first sized for 1.5 × the pairs

@@ -26,9 +26,10 @@ rho, rho_grad, rho_curv, rho_grad_curv) names the terms switched on.
 
 The sums pass first copies the pairs in range (r < h) of the pair list, in order, to a
 scratch list, and the force pass reads only that list: the same pairs in the same order as
-skipping the others one by one, without a mispredicted branch per pair (10–15 % faster
-forces, bit for bit the same).  The scratch list keeps the pair list's runs of pairs of one
-i, so that both passes hold i's sums and force in registers over a run.  Both passes over
+skipping the others one by one, without a mispredicted branch per pair (bit for bit the
+same; what each of these choices gains is measured in benchmarks/HISTORY.md).  The scratch
+list keeps the pair list's runs of pairs of one i, so that both passes hold i's sums and
+force in registers over a run.  Both passes over
 the pairs (the sums, then the forces) run serially below PARALLEL_PAIRS pairs; from there
 on in CHUNKS fixed chunks of the pair list, in parallel, the first into the totals, each
 other chunk into its own arrays, added in chunk order — so the result depends on the pair
@@ -81,13 +82,13 @@ def pair_workspace(npairs, particles):
     (reused between calls): per pair the GEO floats of `_add_pair_sums`, and the pairs in
     range as runs (`_select_in_range`), flat (see `_chunk_scratch`); the number of runs of
     each chunk; per particle ρ_i, ρ_i − ρ0, ∇ρ_i and (A_i, B_i), which so allocate nothing
-    (a tenth of a call at 48 particles); and, for a list of PARALLEL_PAIRS pairs or more,
-    the own ρ_i, ∇ρ_i, (A_i, B_i) and F_i of each chunk but the first (which adds into the
-    totals) in one array (`_chunk_sums`), which a call would otherwise allocate afresh (a
-    tenth of a call at 12 288 particles, and a part of it that does not run in parallel;
-    one array rather than four keeps short the tuple that every call of the passes hands
-    on).  The indices are unsigned 32-bit: indexing with them needs no test for negative
-    indices, and they take half the bytes (together 10–15 % faster forces)."""
+    (an allocation is a visible part of a call of few particles); and, for a list of
+    PARALLEL_PAIRS pairs or more, the own ρ_i, ∇ρ_i, (A_i, B_i) and F_i of each chunk but
+    the first (which adds into the totals) in one array (`_chunk_sums`), which a call would
+    otherwise allocate afresh, in a part of it that does not run in parallel (one array
+    rather than four keeps short the tuple that every call of the passes hands on).  The
+    indices are unsigned 32-bit: indexing with them needs no test for negative indices, and
+    they take half the bytes."""
     chunked = particles if npairs >= PARALLEL_PAIRS else 0
     return (np.empty(GEO * npairs), np.empty(INDEX * npairs, dtype=np.uint32),
             np.empty(CHUNKS, dtype=np.int64), np.empty(particles), np.empty(particles),
@@ -109,7 +110,7 @@ def _chunk_sums(work, c, n):
 def _chunk_scratch(work, lo, hi):
     """The scratch of the pairs lo ≤ p < hi: (GEO, hi − lo) and (INDEX, hi − lo) C-contiguous
     blocks of their own, indexed from 0.  (Loops that index one shared array from a start
-    lo unknown to the compiler ran 25 % slower: it must allow for negative indices.)"""
+    lo unknown to the compiler are slower: it must allow for negative indices.)"""
     n = hi - lo
     return (work[0][GEO * lo:GEO * hi].reshape((GEO, n)),
             work[1][INDEX * lo:INDEX * hi].reshape((INDEX, n)))
@@ -145,9 +146,9 @@ def _select_in_range(pos, box, ii, jj, h, geo, pairs, start, runs):
     (`_run_end`) with a pair in range to pairs[1:3, runs]: i and the end of its pairs.  The
     passes then read i and hold its sums and force in registers once per run (i ≠ j, so no
     pair of the run touches i at its other end: the same sums in the same order, bit for
-    bit), and r_i is read once per run here (25-40 % faster).  Branch-free within a run
-    (the write position advances by r < h): a pair list with a skin holds ~30 % of pairs
-    out of range, in no pattern a branch predictor could follow.  The positions are
+    bit), and r_i is read once per run here.  Branch-free within a run (the write position
+    advances by r < h): a pair list with a skin holds pairs out of range in no pattern a
+    branch predictor could follow.  The positions are
     unsigned, so that numba indexes with them without a test for negative indices."""
     h2 = h * h
     lx, ly = box[0], box[1]
@@ -180,10 +181,9 @@ def _geometry_rows(function, h, geo, start, end, every_row):
     w′/r, s = w″ − w′/r and s′ = w‴ − w″/r + w′/r², so that H v = (w′/r) v + s e (e·v);
     w, which only the window's sums read, goes to geo[2, q − start], the first WINDOW
     places of its row, reused by every window: it stays in L1 and is not streamed to
-    memory and back (with 1/r left out for Φ_ρ alone, 11 % faster Φ_ρ at 59 904
-    particles, the same bits).  A coincident pair (r = 0) gets 1/r = ∞ (see `forces`).
-    every_row must be a constant where this is inlined (`_pair_geometry`): a loop that
-    tests it stays scalar."""
+    memory and back (and 1/r is left out for Φ_ρ alone; the same bits).  A coincident pair
+    (r = 0) gets 1/r = ∞ (see `forces`).  every_row must be a constant where this is inlined
+    (`_pair_geometry`): a loop that tests it stays scalar."""
     for q in range(np.uint64(start), np.uint64(end)):
         x, y = geo[0, q], geo[1, q]
         r = np.sqrt(x * x + y * y)
@@ -209,7 +209,7 @@ _geometry_by_kernel = kernels.by_kernel(_geometry_rows)
 def _pair_geometry(kid, h, geo, start, end, every_row):
     """`_geometry_rows` of the kernel numbered kid: a loop of one kernel's arithmetic, with
     neither a branch on kid or every_row nor a test of 1/r (numpy's error model: 1/0 is ∞,
-    not an exception), which LLVM vectorises — 2.7-3.9 times faster than pair by pair, bit
+    not an exception), which LLVM vectorises — several times faster than pair by pair, bit
     for bit the same numbers."""
     if every_row:
         _geometry_by_kernel(kid, h, geo, start, end, True)
@@ -231,7 +231,7 @@ def _add_window_sums(masses, geo, pairs, start, first_run, runs, with_grad, with
     """Add the runs first_run:runs of the scratch (their pairs from pair `start` on, with
     the rows of `_geometry_rows`: w of pair p at geo[2, p − start]) to ρ_i and (if
     with_grad) ∇ρ_i, (if with_curv) the curvatures A_i, B_i, those of i held in registers
-    over its run (10-25 % faster).  A coincident pair (r = 0) adds its density only (see
+    over its run.  A coincident pair (r = 0) adds its density only (see
     `forces`)."""
     q = np.uint64(start)
     for run in range(np.uint64(first_run), np.uint64(runs)):

@@ -22,7 +22,7 @@ range in a fresh list's order) from a start x0 as scipy's L-BFGS-B does without 
 
 The same arithmetic in another order (the two-loop recursion, sums in loop order rather than
 BLAS's) makes the path the same to round-off, not bit for bit; the whole loop runs in numba,
-where scipy's step cost 1.5 times the forces of a 120-particle slab (46 µs a call).
+since scipy's own step cost more than the forces of a small slab (benchmarks/HISTORY.md).
 """
 
 import numpy as np

@@ -49,6 +49,11 @@ def lattice_style(name):
     return {"color": lat.colour, "linestyle": lat.linestyle}
 
 
+def lattice_marker(name):
+    """The marker of a lattice's points."""
+    return lattices.lattice(str(name)).marker
+
+
 def kernel_title(name):
     return kernels.kernel(str(name)).label
 

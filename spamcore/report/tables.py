@@ -110,6 +110,42 @@ def summary_markdown(reports):
     return text, n
 
 
+def claim_line(claim):
+    """One claim in words: its status, statement, what was measured, what was expected and
+    the tolerance, and why, where its record says."""
+    why = claim.get("details", {}).get("why")
+    return (f"**{claim['status']}** — {claim['claim']}: measured {_cell(claim['measured'])}; "
+            f"expected {claim['expected']} ({claim['tolerance']})"
+            + (f". **Why**: {why}" if why else ""))
+
+
+def glance_table(reports):
+    """Markdown rows: per figure, its claims passed, failed and not evaluated; then all."""
+    lines = ["| figure | " + " | ".join(STATUSES) + " |", "|---|" + "---:|" * len(STATUSES)]
+    for r in reports:
+        n = counts(r["claims"])
+        lines.append(f"| [{r['figure']}](#{r['figure'].lower()}) | "
+                     + " | ".join(str(n[st]) for st in STATUSES) + " |")
+    total = counts([c for r in reports for c in r["claims"]])
+    lines.append("| **all** | " + " | ".join(f"**{total[st]}**" for st in STATUSES) + " |")
+    return lines
+
+
+def findings_markdown(reports):
+    """findings.md: what this run found, per figure — the counts at a glance, then every
+    claim with its numbers and, where a claim fails or cannot decide, why."""
+    lines = ["# Findings of this run", "",
+             "Generated from this run's validation reports (`results/reports/<figure>.json`), so "
+             "every number below is this run's. Each claim is one of Hoover & Hoover (2005) or "
+             "a check of ours (marked so in its statement); a claim the data cannot decide is "
+             "*not evaluated*, with the reason.", "", "## At a glance", "",
+             *glance_table(reports), ""]
+    for r in reports:
+        lines += [f"## {r['figure']}", "", *(f"- {claim_line(c)}" for c in r["claims"]), ""]
+    lines += ["## Provenance", "", *provenance_lines(reports), ""]
+    return "\n".join(lines)
+
+
 def html_table(reports, title):
     """The claims of reports as a standalone HTML page (for the Snakemake report)."""
     head = "".join(f"<th>{escape(h)}</th>" for h in HEADER)

@@ -2,11 +2,12 @@
 long job, so that a job that would plainly exceed the machine is said before any job starts.
 
 Run time: force evaluations × particles × neighbours in range (πh², at number density 1) ×
-SECONDS_PER_PAIR, the cost of one pair in one evaluation measured with benchmarks/forces.py
-on the 2-core machine (0.30 µs per particle at h = 3, 28 neighbours: about 1.1e-8 s, rounded
-up for the integrator's own work).  Memory: the frames a run keeps (positions and velocities,
-float64), twice over for the Dataset written from them.  Only MD runs are estimated; the
-relaxations of the free-surface slabs stop at a force tolerance and have no step count.
+SECONDS_PER_PAIR, the cost of one pair in one evaluation as benchmarks/forces.py measures it
+on a 2-core machine (its µs per particle over the neighbours in range, rounded up for the
+integrator's own work; benchmarks/README.md).  Memory: the frames a run keeps (positions
+and velocities, float64), twice over for the Dataset written from them.  Only MD runs are
+estimated; the relaxations of the free-surface slabs stop at a force tolerance and have no
+step count.
 """
 
 import os

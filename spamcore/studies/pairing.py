@@ -98,8 +98,11 @@ def study(settings, drops=None, *, log=None):
                                                 potentials=["rho"],
                                                 points=settings.zone_points)
         for r, ratio in enumerate(ratios):
-            _, negative, zero, _ = spectra["rho"][r]
-            verdicts[a, r] = pressure.verdict(negative, zero)
+            if spectra["rho"] is None:  # the lattice's residuals do not vanish: no theory
+                verdicts[a, r] = pressure.NOT_COMPUTED
+            else:
+                _, negative, zero, _ = spectra["rho"][r]
+                verdicts[a, r] = pressure.verdict(negative, zero)
             pressures[a, r] = pressure.pressure(rho_s, ratio * rho_s, settings.a_rho)
             for s, seed in enumerate(seeds):
                 paired[a, r, s], change[a, r, s], final, error[a, r, s] = run_point(
@@ -143,7 +146,8 @@ def study(settings, drops=None, *, log=None):
                                      f"closer than {PAIR_FRACTION:g} bond at the end", "1")})
         ds.attrs.update(drop_a_grad=float(settings.drop_a_grad),
                         drop_particles=int(drops.cells[0] * drops.cells[1]
-                                           * len(lattices.lattice(drops.lattice).basis)))
+                                           * len(lattices.lattice(drops.lattice).basis)),
+                        drop_lattice=drops.lattice, drop_h=float(drops.h))
     ds["rho0_ratio"].attrs.update(long_name="rho0 / rho_s (< 1: compression)", units="1")
     run = settings.run
     ds.attrs.update(lattice=settings.lattice, cells="x".join(map(str, settings.cells)),

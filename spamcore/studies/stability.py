@@ -8,7 +8,8 @@ Verdict codes (every method, `VERDICT_LABELS`): STABLE 2, SOFT 1 (lattice dynami
 modes beyond the translations but a shear branch ω ∝ k², i.e. C44 = 0; MD: some seeds
 melted), UNSTABLE 0, NO_VERDICT −1 (MD: an energy error above
 `analysis.NO_VERDICT_ENERGY_ERROR`, an integrator failure rather than physics), NOT_RUN −2
-(no MD at that map point).
+(no MD at that map point), NO_THEORY −3 (theory: the potential's residuals do not vanish on
+the perfect lattice, so JᵀJ is not its Hessian, `lattice_dynamics.premise_failure`).
 """
 
 from dataclasses import dataclass
@@ -20,13 +21,14 @@ from spamcore import io
 from spamcore.config import Scene
 from spamcore.core import dynamics
 from spamcore.core.analysis import NO_VERDICT_ENERGY_ERROR
-from spamcore.core.lattices import LATTICES, admitted_words
+from spamcore.core.lattices import admitted_words
 from spamcore.core.potentials import POTENTIALS, Coefficients
 from spamcore.studies.scenes import run
 
-STABLE, SOFT, UNSTABLE, NO_VERDICT, NOT_RUN = 2, 1, 0, -1, -2
+STABLE, SOFT, UNSTABLE, NO_VERDICT, NOT_RUN, NO_THEORY = 2, 1, 0, -1, -2, -3
 VERDICT_LABELS = {STABLE: "stable", SOFT: "soft / mixed", UNSTABLE: "unstable",
-                  NO_VERDICT: "no verdict (integrator)", NOT_RUN: "not run"}
+                  NO_VERDICT: "no verdict (integrator)", NOT_RUN: "not run",
+                  NO_THEORY: "no verdict (Hessian not JᵀJ)"}
 
 
 def verdict_legend(codes=VERDICT_LABELS):
@@ -68,7 +70,7 @@ def md_points(smap):
     """The MD points of a stability map: lattice × (potential, a_c of the MD) × cell."""
     if smap.md is None:
         return []
-    return [MapPoint(lat, pot, a, cell) for lat in LATTICES
+    return [MapPoint(lat, pot, a, cell) for lat in smap.lattices
             for pot, a in combinations(POTENTIALS, smap.md.a_curv) for cell in smap.cells]
 
 
@@ -87,10 +89,12 @@ def describe(ds):
     attrs = {
         "zero_modes": ("Hessian zero modes of the periodic cell (translations included)", "1"),
         "ld_verdict": ("lattice-dynamics verdict: "
-                       + verdict_legend((STABLE, SOFT, UNSTABLE)), "1"),
-        "C44": ("relaxed shear constant C44", "E l-2"),
-        "elastic_verdict": ("elastic verdict (C44 > 0): " + verdict_legend((STABLE, UNSTABLE)),
-                            "1"),
+                       + verdict_legend((STABLE, SOFT, UNSTABLE, NO_THEORY)), "1"),
+        "C44": ("relaxed shear constant C44 (NaN: not computed)", "E l-2"),
+        "elastic_verdict": ("elastic verdict (C44 > 0): "
+                            + verdict_legend((STABLE, UNSTABLE, NO_THEORY)), "1"),
+        "theory_exact": ("JᵀJ is the Hessian: the residuals vanish on the perfect lattice "
+                         "(else no theory verdict)", "1"),
         "potential": ("potential terms switched on", ""),
         "a_curv": ("curvature coefficient a_c", "1"),
         "md_verdict": ("MD verdict: " + verdict_legend(), "1"),

@@ -10,9 +10,10 @@ run them) `stability.combine` adds.
 import numpy as np
 import xarray as xr
 
-from spamcore.core.lattices import LATTICES, cell_attributes
+from spamcore.core.lattices import cell_attributes
 from spamcore.core.potentials import POTENTIALS, Coefficients
 from spamcore.studies.stability import (
+    NO_THEORY,
     SOFT,
     STABLE,
     UNSTABLE,
@@ -32,16 +33,21 @@ def ld_verdict(zero_modes, exponent):
 
 
 def _kernel_map(lattices, combos, h_values, cells, *, kernel, coefficients, mass):
-    """(zero modes, LD verdicts) over (lattice, combination, h, cell) and (C44, C11) over
-    (lattice, combination, h) of one weight function."""
+    """(zero modes, LD verdicts) over (lattice, combination, h, cell), (C44, C11) and whether
+    JᵀJ is the Hessian over (lattice, combination, h) of one weight function (where it is
+    not: NOT_COMPUTED modes, NO_THEORY verdicts, NaN constants)."""
     shape = (len(lattices), len(combos), len(h_values))
-    zero = np.zeros((*shape, len(cells)), dtype=np.int64)
-    ldv = np.zeros((*shape, len(cells)), dtype=np.int64)
-    c44, c11 = np.zeros(shape), np.zeros(shape)
+    zero = np.full((*shape, len(cells)), lattice_dynamics.NOT_COMPUTED, dtype=np.int64)
+    ldv = np.full((*shape, len(cells)), NO_THEORY, dtype=np.int64)
+    c44, c11 = np.full(shape, np.nan), np.full(shape, np.nan)
+    exact = np.ones(shape, dtype=bool)
     for a, lat in enumerate(lattices):
         for b, (pot, a_curv) in enumerate(combos):
             co = Coefficients(coefficients.rho, coefficients.grad, a_curv).switched(pot)
             for c, h in enumerate(h_values):
+                if lattice_dynamics.premise_failure(lat, kernel, float(h), co, mass):
+                    exact[a, b, c] = False
+                    continue
                 cs = elastic.elastic_constants(lat, kernel, h, co, mass)
                 c44[a, b, c], c11[a, b, c] = cs["C44"], cs["C11"]
                 exps = lattice_dynamics.low_k_exponents(lat, kernel, h, co, mass)
@@ -50,7 +56,7 @@ def _kernel_map(lattices, combos, h_values, cells, *, kernel, coefficients, mass
                     zero[a, b, c, d] = lattice_dynamics.zero_modes(
                         lat, cells[label][lat], kernel, h, co, mass)[0]
                     ldv[a, b, c, d] = ld_verdict(zero[a, b, c, d], slowest)
-    return zero, ldv, c44, c11
+    return zero, ldv, c44, c11, exact
 
 
 def theory_map(smap):
@@ -59,18 +65,19 @@ def theory_map(smap):
     and elastic_verdict.  The combinations switch the terms of their potential label on,
     with the map's a_ρ and a_∇; the attributes give each cell and the zone-boundary points
     its box admits."""
-    lattices, labels, h_values = list(LATTICES), list(smap.cells), smap.h.values
+    lattices, labels, h_values = list(smap.lattices), list(smap.cells), smap.h.values
     combos = combinations(POTENTIALS, smap.a_curv)
     maps = [_kernel_map(lattices, combos, h_values, smap.cells, kernel=k,
                         coefficients=smap.coefficients, mass=smap.mass) for k in smap.kernels]
-    zero, ldv, c44, c11 = (np.array(part) for part in zip(*maps, strict=True))
-    evs = np.where(c44 > 1e-12 * c11, STABLE, UNSTABLE)
+    zero, ldv, c44, c11, exact = (np.array(part) for part in zip(*maps, strict=True))
+    evs = np.where(exact, np.where(c44 > 1e-12 * c11, STABLE, UNSTABLE), NO_THEORY)
     dims = ("kernel", "lattice", "combination", "h")
     ds = xr.Dataset(
         {"zero_modes": ((*dims, "cell"), zero),
          "ld_verdict": ((*dims, "cell"), ldv),
          "C44": (dims, c44),
          "elastic_verdict": (dims, evs),
+         "theory_exact": (dims, exact),
          "potential": ("combination", [p for p, _ in combos]),
          "a_curv": ("combination", [a for _, a in combos])},
         coords={"kernel": list(smap.kernels), "lattice": lattices,

@@ -295,7 +295,8 @@ def drops_study(drops, laplace, slabs, *, mass=1.0, progress=None):
         coords={"a_grad": np.asarray(drops.a_grad, dtype=float), "time": runs[0].times,
                 "xy": ["x", "y"]})
     io.describe(ds, DROP_ATTRIBUTES)
-    ds.attrs.update(nn_distance=float(b), n_particles=int(n))
+    ds.attrs.update(nn_distance=float(b), n_particles=int(n), lattice=drops.lattice,
+                    kernel=drops.kernel, h=float(drops.h), mass=float(mass))
     return ds
 
 

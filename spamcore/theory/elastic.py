@@ -38,7 +38,10 @@ def strain_derivatives(positions, box, kernel, h, coefficients, mass=1.0):
 
 
 def elastic_tensor(lattice, kernel, h, coefficients, mass=1.0, relaxed=True):
-    """The 3 × 3 elastic tensor in (xx, yy, xy) Voigt order, per unit area."""
+    """The 3 × 3 elastic tensor in (xx, yy, xy) Voigt order, per unit area; InexactHessian
+    where the residuals do not vanish on the lattice (`lattice_dynamics.premise_failure`):
+    the formulas above then miss the terms of ξ ∂²ξ/∂ε²."""
+    lattice_dynamics.check_premise(lattice, kernel, h, coefficients, mass)
     cells = lattices.cells_for_range(lattice, h)
     pos, box = lattices.positions(lattice, *cells)
     e = strain_derivatives(pos, box, kernel, h, coefficients, mass)
@@ -111,7 +114,8 @@ def strained_energy(lattice, kernel, h, coefficients, strain, mass=1.0):
 def sweep(lattice_names, h_values, *, kernel, potentials=POTENTIALS,
           coefficients=lattice_dynamics.ALL_TERMS, mass=1.0):
     """Dataset C11, C12, C44 (relaxed) and their unrelaxed values over (lattice, potential, h);
-    each potential label switches its terms of `coefficients` on."""
+    each potential label switches its terms of `coefficients` on (NaN where the lattice
+    does not meet `lattice_dynamics.premise_failure`)."""
     lattice_names, potentials = list(lattice_names), list(potentials)
     h_values = np.asarray(h_values, dtype=np.float64)
     out = {}
@@ -121,7 +125,10 @@ def sweep(lattice_names, h_values, *, kernel, potentials=POTENTIALS,
             for b, pot in enumerate(potentials):
                 co = coefficients.switched(pot)
                 for c, h in enumerate(h_values):
-                    cs = elastic_constants(lat, kernel, h, co, mass, relaxed)
+                    try:
+                        cs = elastic_constants(lat, kernel, h, co, mass, relaxed)
+                    except lattice_dynamics.InexactHessian:
+                        cs = dict.fromkeys(("C11", "C12", "C44"), np.nan)
                     data[:, a, b, c] = cs["C11"], cs["C12"], cs["C44"]
         for k, name in enumerate(("C11", "C12", "C44")):
             out[name + suffix] = (("lattice", "potential", "h"), data[k])
@@ -129,7 +136,8 @@ def sweep(lattice_names, h_values, *, kernel, potentials=POTENTIALS,
                                  "h": h_values})
     for name in ds.data_vars:
         kind = "unrelaxed" if name.endswith("unrelaxed") else "sublattice-relaxed"
-        ds[name].attrs.update(long_name=f"elastic constant {name[:3]} ({kind})",
+        ds[name].attrs.update(long_name=f"elastic constant {name[:3]} ({kind}; NaN where "
+                                        "the residuals do not vanish on the lattice)",
                               units="E l-2")
     ds["h"].attrs.update(long_name="range of the weight function", units="l")
     ds.attrs.update(kernel=kernel, a_rho=coefficients.rho, a_grad=coefficients.grad,

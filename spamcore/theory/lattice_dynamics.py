@@ -13,6 +13,8 @@ dynamical matrix of the primitive basis is D(k) = J(k)ᴴ J(k) / m with
 J(k)_{s,t} = Σ_{j ∈ t} (δ_st − e^{ik·(r_j − r_s)}) β(r_s − r_j).
 """
 
+import functools
+
 import numpy as np
 import xarray as xr
 
@@ -22,6 +24,7 @@ from spamcore.core.potentials import POTENTIALS, Coefficients
 from spamcore.theory import lattice_sums
 
 RESIDUALS = 5  # density, gradient x, gradient y, A, B
+NOT_COMPUTED = -1  # a mode count where the Hessian is not JᵀJ (`premise_failure`)
 
 
 def pair_blocks(d, kernel, h, mass=1.0):
@@ -109,7 +112,9 @@ def density_sum_hessian(positions, box, kernel, h, mass=1.0):
 def hessian(lattice, cells, kernel, h, coefficients, mass=1.0, *, rho0=None):
     """Exact Hessian ∂²Φ/∂r∂r (2N × 2N) of the perfect periodic lattice of `cells`:
     JᵀJ, plus a_ρ(ρ_s − ρ0) Σ_i ∇∇ρ_i away from the stress-free ρ0 = ρ_s (the residuals
-    ∇ρ_i, A_i, B_i vanish on the perfect lattice whatever ρ0)."""
+    ∇ρ_i, A_i, B_i vanish on the perfect lattice whatever ρ0; InexactHessian where they do
+    not, `premise_failure`)."""
+    check_premise(lattice, kernel, h, coefficients, mass)
     pos, box = lattices.positions(lattice, *cells)
     jac = jacobian(pos, box, kernel, h, coefficients, mass)
     c = stress(lattice, kernel, h, coefficients, rho0, mass)
@@ -140,6 +145,62 @@ def _basis_separations(lattice, h):
     return out
 
 
+class InexactHessian(ValueError):
+    """A perfect lattice on which a residual of the potential does not vanish: its Hessian
+    is not JᵀJ (it would need Σ_i ξ_i ∇∇ξ_i, and for A and B the kernel's w⁗)."""
+
+
+PREMISE_ROUND_OFF = 1e-10  # a residual within this of the sum of its |pair terms| vanishes
+
+
+def site_residuals(lattice, kernel, h, mass=1.0):
+    """(ρ, ∇ρ_x, ∇ρ_y, A, B) at each primitive-basis site of the perfect lattice (nb, 5), and
+    the sums of the absolute values of their pair terms (nb, 5), the scale of round-off."""
+    values, scales = [], []
+    for _, sep in _basis_separations(lattice, h):
+        r = np.hypot(sep[:, 0], sep[:, 1])
+        e = -sep / r[:, None]  # x = r_s − r_j
+        w, w1, w2 = (kernels.weight(kernel, r, h, n) for n in range(3))
+        s = w2 - w1 / r
+        terms = [w, w1 * e[:, 0], w1 * e[:, 1], s * (e[:, 0] ** 2 - e[:, 1] ** 2),
+                 2.0 * s * e[:, 0] * e[:, 1]]
+        self_density = float(kernels.weight(kernel, 0.0, h))
+        values.append([mass * (self_density + terms[0].sum())]
+                      + [mass * t.sum() for t in terms[1:]])
+        scales.append([mass * (self_density + np.abs(t).sum()) for t in terms[:1]]
+                      + [mass * np.abs(t).sum() for t in terms[1:]])
+    return np.array(values), np.array(scales)
+
+
+@functools.lru_cache(maxsize=4096)
+def premise_failure(lattice, kernel, h, coefficients, mass=1.0):
+    """Why JᵀJ (+ the uniform stress term) is not the Hessian of the perfect lattice, in
+    words, or None when it is: every residual switched on must vanish at every site (∇ρ for
+    a_∇, A and B for a_c), and the site density be the same at every site (for a_ρ).  The
+    square, triangular and honeycomb lattices meet it by symmetry; a site without a three-
+    or four-fold axis (a rectangular lattice, kagome) has A ≠ 0."""
+    values, scales = site_residuals(lattice, kernel, float(h), mass)
+    words = []
+    rho = values[:, 0]
+    if coefficients.rho and np.ptp(rho) > PREMISE_ROUND_OFF * scales[:, 0].max():
+        words.append(f"site densities {np.min(rho):.6g} to {np.max(rho):.6g}")
+    for columns, name, coefficient in (((1, 2), "∇ρ", coefficients.grad),
+                                       ((3,), "A = ρxx − ρyy", coefficients.curv),
+                                       ((4,), "B = 2ρxy", coefficients.curv)):
+        size = np.abs(values[:, columns]).max()
+        if coefficient and size > PREMISE_ROUND_OFF * scales[:, columns].max():
+            words.append(f"|{name}| = {size:.3g} at its sites")
+    return "; ".join(words) or None
+
+
+def check_premise(lattice, kernel, h, coefficients, mass=1.0):
+    """Raise InexactHessian where `premise_failure` finds a reason."""
+    why = premise_failure(lattice, kernel, float(h), coefficients, mass)
+    if why:
+        raise InexactHessian(f"the perfect {lattice} lattice ({kernel}, h = {float(h):g}) has "
+                             f"{why}: its Hessian is not JᵀJ")
+
+
 def _bloch_sum(k, separations, per_pair):
     """(K, nb, a, nb, b): Σ_{j ∈ t} (δ_st − e^{ik·(r_j − r_s)}) X(r_s − r_j) over each basis
     site s's neighbours, X = per_pair(separations r_s − r_j) of shape (pairs, a, b)."""
@@ -164,7 +225,9 @@ def _flat(blocks):
 
 
 def stress_free_matrices(lattice, kvectors, kernel, h, coefficients, mass=1.0):
-    """D(k) = J(k)ᴴ J(k) / m (K, 2nb, 2nb) of the stress-free lattice (ρ0 = ρ_s)."""
+    """D(k) = J(k)ᴴ J(k) / m (K, 2nb, 2nb) of the stress-free lattice (ρ0 = ρ_s); raises
+    InexactHessian where the lattice does not meet `premise_failure`."""
+    check_premise(lattice, kernel, h, coefficients, mass)
     k = np.atleast_2d(np.asarray(kvectors, dtype=np.float64))
     jk = _flat(_bloch_sum(k, _basis_separations(lattice, h),
                           lambda d: weighted_blocks(d, kernel, h, coefficients, mass)))
@@ -195,25 +258,11 @@ def dynamical_matrices(lattice, kvectors, kernel, h, coefficients, mass=1.0, *, 
     return d if c == 0.0 else d + c * stress_matrices(lattice, kvectors, kernel, h, mass)
 
 
-SYMMETRY_POINTS = {
-    "square": ("Γ", "X", "M", "Γ"),
-    "triangular": ("Γ", "M", "K", "Γ"),
-    "hexagonal": ("Γ", "M", "K", "Γ"),
-}
-
-
-def symmetry_points(lattice):
-    """Cartesian wavevectors of the lattice's high-symmetry points."""
-    b1, b2 = lattices.reciprocal_vectors(lattice)
-    if lattice == "square":
-        return {"Γ": np.zeros(2), "X": 0.5 * b1, "M": 0.5 * (b1 + b2)}
-    return {"Γ": np.zeros(2), "M": 0.5 * b2, "K": (2 * b1 + b2) / 3.0}
-
-
 def symmetry_path(lattice, points_per_segment=60):
-    """(k vectors, path length coordinate, [(label, coordinate)]) along Γ–X–M–Γ or Γ–M–K–Γ."""
-    pts = symmetry_points(lattice)
-    labels = SYMMETRY_POINTS[lattice]
+    """(k vectors, path length coordinate, [(label, coordinate)]) along the lattice's
+    high-symmetry path (its registry entry's, e.g. Γ–X–M–Γ of the square lattice)."""
+    pts = lattices.symmetry_points(lattice)
+    labels = [label for label, _ in lattices.lattice(lattice).symmetry_path]
     ks, coords, ticks, start = [], [], [(labels[0], 0.0)], 0.0
     for a, b in zip(labels[:-1], labels[1:], strict=True):
         f = np.linspace(0.0, 1.0, points_per_segment, endpoint=False)
@@ -244,8 +293,7 @@ def zero_modes(lattice, cells, kernel, h, coefficients, mass=1.0):
 def low_k_exponents(lattice, kernel, h, coefficients, mass=1.0, fractions=(0.01, 0.02)):
     """Exponent p of ω ∝ k^p of the two acoustic branches, from Γ towards the first
     symmetry point (p = 1: sound; p = 2: soft; NaN: a zero branch)."""
-    pts = symmetry_points(lattice)
-    first = pts[SYMMETRY_POINTS[lattice][1]]
+    first = lattices.wavevector(lattice, lattices.lattice(lattice).symmetry_path[1][1])
     k = np.array(fractions)[:, None] * first
     omega = frequencies(dynamical_matrices(lattice, k, kernel, h, coefficients, mass))[:, :2]
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -260,7 +308,9 @@ ALL_TERMS = Coefficients(1.0, 1.0, 1.0)
 def sweep(lattice_names, h_values, cells, *, kernel, dispersion_h, potentials=POTENTIALS,
           points_per_segment=40, coefficients=ALL_TERMS, mass=1.0):
     """Dataset: zero_modes, min_nonzero_eigenvalue over (lattice, potential, h, cell);
-    frequency over (lattice, potential, k, branch) at dispersion_h; low_k_exponent.
+    frequency over (lattice, potential, k, branch) at dispersion_h; low_k_exponent; and
+    whether the lattice meets `premise_failure` (hessian_exact, dispersion_exact), without
+    which nothing is computed (NOT_COMPUTED, NaN).
 
     cells: {cell label: {lattice: [nx, ny]}} (e.g. odd and even cell counts); each potential
     label switches its terms of `coefficients` on.
@@ -269,38 +319,54 @@ def sweep(lattice_names, h_values, cells, *, kernel, dispersion_h, potentials=PO
     h_values = np.asarray(h_values, dtype=np.float64)
     labels = list(cells)
     shape = (len(lattice_names), len(potentials), len(h_values), len(labels))
-    zero, lowest = np.zeros(shape, dtype=np.int64), np.zeros(shape)
+    zero, lowest = np.full(shape, NOT_COMPUTED, dtype=np.int64), np.full(shape, np.nan)
+    exact = np.ones(shape[:3], dtype=bool)
     paths = {lat: symmetry_path(lat, points_per_segment) for lat in lattice_names}
     nk = max(len(p[0]) for p in paths.values())
-    freq = np.full((len(lattice_names), len(potentials), nk, 4), np.nan)
+    branches = 2 * max(len(lattices.lattice(lat).primitive_basis) for lat in lattice_names)
+    freq = np.full((len(lattice_names), len(potentials), nk, branches), np.nan)
     kdist = np.full((len(lattice_names), nk), np.nan)
     expo = np.full((len(lattice_names), len(potentials), 2), np.nan)
+    dispersion_exact = np.ones(shape[:2], dtype=bool)
     for a, lat in enumerate(lattice_names):
         kvec, coord, _ = paths[lat]
         kdist[a, :len(coord)] = coord
         for b, pot in enumerate(potentials):
             co = coefficients.switched(pot)
             for c, h in enumerate(h_values):
-                for d, label in enumerate(labels):
-                    zero[a, b, c, d], lowest[a, b, c, d] = zero_modes(
-                        lat, cells[label][lat], kernel, h, co, mass)
-            om = frequencies(dynamical_matrices(lat, kvec, kernel, dispersion_h, co, mass))
-            freq[a, b, :len(kvec), :om.shape[1]] = om
-            expo[a, b] = low_k_exponents(lat, kernel, dispersion_h, co, mass)
+                try:
+                    for d, label in enumerate(labels):
+                        zero[a, b, c, d], lowest[a, b, c, d] = zero_modes(
+                            lat, cells[label][lat], kernel, h, co, mass)
+                except InexactHessian:
+                    exact[a, b, c] = False
+            try:
+                om = frequencies(dynamical_matrices(lat, kvec, kernel, dispersion_h, co, mass))
+                freq[a, b, :len(kvec), :om.shape[1]] = om
+                expo[a, b] = low_k_exponents(lat, kernel, dispersion_h, co, mass)
+            except InexactHessian:
+                dispersion_exact[a, b] = False
     ds = xr.Dataset(
         {"zero_modes": (("lattice", "potential", "h", "cell"), zero),
          "min_nonzero_eigenvalue": (("lattice", "potential", "h", "cell"), lowest),
          "frequency": (("lattice", "potential", "k", "branch"), freq),
          "k_distance": (("lattice", "k"), kdist),
-         "low_k_exponent": (("lattice", "potential", "acoustic_branch"), expo)},
+         "low_k_exponent": (("lattice", "potential", "acoustic_branch"), expo),
+         "hessian_exact": (("lattice", "potential", "h"), exact),
+         "dispersion_exact": (("lattice", "potential"), dispersion_exact)},
         coords={"lattice": lattice_names, "potential": potentials, "h": h_values,
-                "cell": labels, "k": np.arange(nk), "branch": np.arange(4),
+                "cell": labels, "k": np.arange(nk), "branch": np.arange(branches),
                 "acoustic_branch": [0, 1]},
     )
     attrs = {
         "zero_modes": ("Hessian eigenvalues |λ| <= 1e-9 λ_max of the periodic cell "
-                       "(translations included)", "1"),
-        "min_nonzero_eigenvalue": ("smallest nonzero Hessian eigenvalue", "E l-2"),
+                       f"(translations included; {NOT_COMPUTED}: not computed, see "
+                       "hessian_exact)", "1"),
+        "min_nonzero_eigenvalue": ("smallest nonzero Hessian eigenvalue (NaN: not computed)",
+                                   "E l-2"),
+        "hessian_exact": ("JᵀJ is the Hessian: the residuals of the potential vanish on the "
+                          "perfect lattice (else nothing is computed)", "1"),
+        "dispersion_exact": ("as hessian_exact, at dispersion_h", "1"),
         "frequency": ("phonon frequency along the high-symmetry path (NaN: no branch)",
                       "t-1"),
         "k_distance": ("distance along the high-symmetry path", "l-1"),

@@ -131,6 +131,15 @@ def sweep(kernel_names, lattice_names, h_values, mass=1.0):
     return ds
 
 
+def coincident_clumps(particles, lattice, kernel, h, mass=1.0):
+    """N m w(0)/ρ0: the clumps of coincident particles that N particles form at the density
+    ρ0 of the lattice's sites where Φ_ρ has no repulsive core.  A clump of k particles at one
+    point has the density k m w(0) at each of them, which is ρ0 for k = ρ0/(m w(0)) — not a
+    whole number in general, so this is a count to compare, not a state."""
+    rho0 = lattice_sums(lattice, kernel, h, mass)["density"]
+    return particles * mass * float(kernels.weight(kernel, 0.0, h)) / rho0
+
+
 def einstein_constant_quadrature(kernel, h):
     """π ∫_0^h w′(r)² r dr by adaptive quadrature (checks `integrated_einstein_constant`)."""
     knots = [h * q for q in kernels.kernel(kernel).knots]

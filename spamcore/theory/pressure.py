@@ -10,7 +10,9 @@ Brillouin zone (Γ left out: its two translations are zero at every pressure), a
 * unstable — some eigenvalue of D(k) is negative (below −tolerance × the largest),
 * floppy — none negative, but some zero (|λ| ≤ tolerance × the largest): Φ_ρ's constraint
   count leaves one zero branch per Bravais site at ρ0 = ρ_s,
-* frozen — every eigenvalue positive: the particles are locked on their sites.
+* frozen — every eigenvalue positive: the particles are locked on their sites;
+* not computed — the potential's residuals do not vanish on the perfect lattice, so D(k)
+  is not J(k)ᴴJ(k)/m + the stress term (`lattice_dynamics.premise_failure`).
 """
 
 import numpy as np
@@ -20,7 +22,7 @@ from spamcore import io
 from spamcore.core import lattices
 from spamcore.theory import lattice_dynamics
 
-FROZEN, FLOPPY, UNSTABLE = "frozen", "floppy", "unstable"
+FROZEN, FLOPPY, UNSTABLE, NOT_COMPUTED = "frozen", "floppy", "unstable", "not computed"
 TOLERANCE = 1e-9  # |λ| ≤ TOLERANCE λ_max counts as zero (as lattice_dynamics.mode_count)
 
 
@@ -52,14 +54,19 @@ def spectrum_summary(eigenvalues, kvectors, tolerance=TOLERANCE):
 
 def point_spectra(lattice, kernel, h, coefficients, ratios, *, potentials, points):
     """{potential: [spectrum_summary per ρ0/ρ_s]} and ρ_s of one (lattice, kernel, h), with
-    D(k) = D₀(k) + a_ρ(ρ_s − ρ0) S(k) from S and D₀ computed once."""
+    D(k) = D₀(k) + a_ρ(ρ_s − ρ0) S(k) from S and D₀ computed once; None for a potential
+    whose residuals do not vanish on the lattice."""
     k = zone_grid(lattice, points)
     rho_s = lattice_dynamics.site_density(lattice, kernel, h)
     s = lattice_dynamics.stress_matrices(lattice, k, kernel, h)
     out = {}
     for pot in potentials:
         co = coefficients.switched(pot)
-        d0 = lattice_dynamics.stress_free_matrices(lattice, k, kernel, h, co)
+        try:
+            d0 = lattice_dynamics.stress_free_matrices(lattice, k, kernel, h, co)
+        except lattice_dynamics.InexactHessian:
+            out[pot] = None
+            continue
         out[pot] = [spectrum_summary(np.linalg.eigvalsh(d0 + co.rho * rho_s * (1 - r) * s), k)
                     for r in ratios]
     return out, rho_s
@@ -88,6 +95,11 @@ def sweep(kernel_names, lattice_names, potentials, h_values, ratios, coefficient
                 pressures[a, b, :, c] = pressure(rho_s[a, b, c], ratios * rho_s[a, b, c],
                                                  coefficients.rho)
                 for p, pot in enumerate(pots):
+                    if spectra[pot] is None:
+                        idx = (a, b, p, c)
+                        lowest[idx], negative[idx], zero[idx] = np.nan, -1, -1
+                        verdicts[idx] = NOT_COMPUTED
+                        continue
                     for r, (low, neg, nz, k) in enumerate(spectra[pot]):
                         idx = (a, b, p, c, r)
                         lowest[idx], negative[idx], zero[idx] = low, neg, nz
@@ -115,7 +127,8 @@ def sweep(kernel_names, lattice_names, potentials, h_values, ratios, coefficient
         "unstable_k": ("wavevector of the most negative mode (NaN: none negative)", "l-1"),
         "unstable_kh": ("|unstable_k| h, to compare with the kernel transform's lobes", "1"),
         "verdict": ("frozen (all modes positive), floppy (zero modes), unstable (negative "
-                    "modes)", "1"),
+                    "modes), not computed (residuals that do not vanish on the lattice; "
+                    "mode counts -1)", "1"),
         "rho_s": ("site density of the perfect lattice", "m l-2"),
     })
     ds["h"].attrs.update(long_name="range of the weight function", units="l")

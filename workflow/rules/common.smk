@@ -9,7 +9,7 @@ from types import SimpleNamespace
 
 from spamcore import config as study_config
 from spamcore import sources
-from spamcore.report.figures import figures
+from spamcore.report.figures import figures, left_out
 from spamcore.report.tables import Caption, Outcome
 from spamcore.studies import estimates, stability
 
@@ -47,6 +47,8 @@ for line in estimates.warnings(
     {n: stability.md_scenes(STUDY.stability_map, p) for n, p in MAP_POINTS.items()},
 ):
     print(line, file=sys.stderr)
+for line in left_out(STUDY):
+    print(f"not made: {line}", file=sys.stderr)
 
 
 def code(script, *modules):
@@ -173,6 +175,6 @@ def all_outputs():
     return (
         expand("results/figures/{figure}.{ext}", figure=PLOTTED, ext=["png", "pdf"])
         + [report_json(name) for name in VALIDATED]
-        + ["results/reports/validation.md"]
+        + ["results/reports/validation.md", "results/reports/findings.md"]
         + (["results/reports/melting_times.md"] if REPLICAS.scenes else [])
     )

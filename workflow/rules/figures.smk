@@ -5,7 +5,7 @@
 rule plot:
     input:
         data=lambda w: dataset_paths(FIGURES[w.figure].data),
-        code=lambda w: code("plot.py", FIGURES[w.figure].module("plot")),
+        code=lambda w: code("plot.py", FIGURES[w.figure].module_name("plot")),
     output:
         png=report(
             "results/figures/{figure}.png",
@@ -37,7 +37,7 @@ rule plot:
 rule validate:
     input:
         data=lambda w: dataset_paths(FIGURES[w.figure].claims_data),
-        code=lambda w: code("validate.py", FIGURES[w.figure].module("claims")),
+        code=lambda w: code("validate.py", FIGURES[w.figure].module_name("claims")),
     output:
         json="results/reports/{figure}.json",
         html=report(
@@ -72,6 +72,7 @@ rule validation_summary:
         code=code("validation_summary.py"),
     output:
         md="results/reports/validation.md",
+        findings="results/reports/findings.md",
         html=report(
             "results/reports/validation.html",
             caption="../report/validation_table.rst",

@@ -4,7 +4,9 @@
 
 import dataclasses
 
-SLABS = STUDY.free_surfaces.surface_tension
+# The section is optional: without it these rules stay, but nothing asks for their outputs.
+SLABS = STUDY.free_surfaces.surface_tension if STUDY.free_surfaces else None
+SLAB_KERNELS = SLABS.kernels if SLABS else ()
 
 
 rule surface_tension_kernel:
@@ -17,7 +19,7 @@ rule surface_tension_kernel:
     benchmark:
         benchmark_path("surface_tension_kernel", "{kernel}")
     wildcard_constraints:
-        kernel=alternatives(SLABS.kernels),
+        kernel=alternatives(SLAB_KERNELS),
     conda:
         "../envs/spamcore.yaml"
     params:
@@ -28,7 +30,7 @@ rule surface_tension_kernel:
 
 rule surface_tension:
     input:
-        slabs=dataset_paths(f"surface_tension/{k}" for k in SLABS.kernels),
+        slabs=dataset_paths(f"surface_tension/{k}" for k in SLAB_KERNELS),
         code=code("surface_tension_join.py"),
     output:
         "results/data/surface_tension.nc",

@@ -15,9 +15,6 @@ def _neighbours_axis(ax):
     top.tick_params(labelsize=6)
 
 
-MARKERS = {"square": "o", "triangular": "^", "hexagonal": "s"}
-
-
 def _accuracy_cost(ax, ds, kernel):
     """Per lattice: the neighbours a 1 % density error needs, and the force cost there
     (interpolated in h between the cost measurements)."""
@@ -25,7 +22,7 @@ def _accuracy_cost(ax, ds, kernel):
         h = float(ds.h_for_density_accuracy.sel(kernel=kernel, lattice=lat))
         if np.isfinite(h):
             cost = np.interp(h, ds.cost_h, ds.force_cost.sel(kernel=kernel))
-            ax.plot([np.pi * h**2 - 1.0], [cost], MARKERS.get(str(lat), "o"),
+            ax.plot([np.pi * h**2 - 1.0], [cost], style.lattice_marker(lat),
                     color=style.kernel_colour(kernel))
 
 
@@ -54,7 +51,8 @@ def fig12_lattice_sum_convergence(data):
                       + style.potential_formula(a["a_rho"], a["a_grad"], a["a_curv"]),
                       fontsize=7)
     axes[3].set_ylabel(r"cost of a 1 % density error  [$\mu$s / particle]")
-    axes[3].set_title("marker per lattice: o square, ^ triangular, s honeycomb", fontsize=6)
+    axes[3].set_title("marker per lattice: " + ", ".join(
+        f"{style.lattice_marker(lat)} {lat}" for lat in ds.lattice.values), fontsize=6)
     for ax in axes:
         _neighbours_axis(ax)
     axes[1].legend(frameon=False, fontsize=7, title=style.kernel_linestyle_key(ds.kernel.values),

@@ -4,7 +4,6 @@ of fig8 with and without Φ_∇∇ρ."""
 import matplotlib.pyplot as plt
 import numpy as np
 
-from spamcore.core.lattices import LATTICES
 from spamcore.report import style
 
 
@@ -47,12 +46,13 @@ def trajectories(data, threshold):
     return fig
 
 
-def fig8_curvature_md(data, threshold):
+def fig8_curvature_md(data, threshold, lattices):
     """Melting measure and energy error against time of fig8_<lattice> (with Φ_∇∇ρ) and
-    fig8_<lattice>_nocurv (without), one column per lattice."""
-    fig, axes = style.subplots(2, len(LATTICES), 4.4, sharex=True, sharey="row",
-                               squeeze=False)
-    for col, lat in enumerate(LATTICES):
+    fig8_<lattice>_nocurv (without), one column per lattice of `lattices` with both runs."""
+    shown = [lat for lat in lattices
+             if f"md/fig8_{lat}" in data and f"md/fig8_{lat}_nocurv" in data]
+    fig, axes = style.subplots(2, len(shown), 4.4, sharex=True, sharey="row", squeeze=False)
+    for col, lat in enumerate(shown):
         for name, line, label in ((f"fig8_{lat}", "-", "with curvature"),
                                   (f"fig8_{lat}_nocurv", "--", "without")):
             ds = data[f"md/{name}"]

@@ -24,8 +24,10 @@ def fig6_phonons(data, potentials=("rho", "rho_grad", "rho_curv")):
             for _, x in ticks:
                 ax.axvline(x, color="0.8", linewidth=0.6)
             p = ["–" if np.isnan(v) else f"{v:.1f}" for v in sel.low_k_exponent.values]
-            ax.text(0.03, 0.95, f"p = {', '.join(p)}", transform=ax.transAxes, va="top",
-                    fontsize=7)
+            exact = bool(sel.dispersion_exact)
+            ax.text(0.03, 0.95, f"p = {', '.join(p)}" if exact else
+                    "not computed: a residual ≠ 0\non the lattice (Hessian ≠ JᵀJ)",
+                    transform=ax.transAxes, va="top", fontsize=7)
             ax.set_xlim(k[0], np.nanmax(k))
             if row == 0:
                 ax.set_title(str(lat), fontsize=9)

@@ -7,10 +7,10 @@ from matplotlib.colors import ListedColormap
 from matplotlib.patches import Patch
 
 from spamcore.report import style
-from spamcore.theory.pressure import FLOPPY, FROZEN, UNSTABLE
+from spamcore.theory.pressure import FLOPPY, FROZEN, NOT_COMPUTED, UNSTABLE
 
-VERDICTS = (UNSTABLE, FLOPPY, FROZEN)
-COLOURS = ("tab:red", "tab:orange", "tab:green")
+VERDICTS = (UNSTABLE, FLOPPY, FROZEN, NOT_COMPUTED)
+COLOURS = ("tab:red", "tab:orange", "tab:green", "0.85")
 
 
 def _codes(verdicts):
@@ -44,7 +44,8 @@ def fig16_pressure_stability(data):
             if row == nk - 1:
                 ax.set_xlabel(r"$h$  [$l$]", fontsize=7)
             ax.tick_params(labelsize=6)
-    fig.legend(handles=[Patch(color=c, label=v) for c, v in zip(COLOURS, VERDICTS,
-                                                                strict=True)],
-               loc="outside lower center", ncol=3, frameon=False, fontsize=7)
+    shown = [(c, v) for c, v in zip(COLOURS, VERDICTS, strict=True)
+             if v != NOT_COMPUTED or bool((ds.verdict == v).any())]
+    fig.legend(handles=[Patch(color=c, label=v) for c, v in shown],
+               loc="outside lower center", ncol=len(shown), frameon=False, fontsize=7)
     return fig

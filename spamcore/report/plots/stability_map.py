@@ -4,9 +4,9 @@ import numpy as np
 from matplotlib.colors import BoundaryNorm, ListedColormap
 from matplotlib.patches import Patch
 
-from spamcore.core.lattices import LATTICES
 from spamcore.report import style
 from spamcore.studies.stability import (
+    NO_THEORY,
     NO_VERDICT,
     NOT_RUN,
     SOFT,
@@ -15,8 +15,8 @@ from spamcore.studies.stability import (
     VERDICT_LABELS,
 )
 
-VERDICT_COLOURS = {NOT_RUN: "white", NO_VERDICT: "0.6", UNSTABLE: "tab:red", SOFT: "orange",
-                   STABLE: "tab:green"}
+VERDICT_COLOURS = {NO_THEORY: "0.85", NOT_RUN: "white", NO_VERDICT: "0.6", UNSTABLE: "tab:red",
+                   SOFT: "orange", STABLE: "tab:green"}
 
 
 def _verdict_colours():
@@ -29,7 +29,7 @@ def _boxes(ds):
     """Legend entries: each cell's boxes and the zone-boundary points they admit."""
     return [Patch(color="none", label=f"{c} boxes: " + "; ".join(
         f"{lat} {ds.attrs[f'cells_{c}_{lat}']} ({ds.attrs[f'admits_{c}_{lat}']})"
-        for lat in LATTICES if f"cells_{c}_{lat}" in ds.attrs)) for c in ds.cell.values]
+        for lat in ds.lattice.values if f"cells_{c}_{lat}" in ds.attrs)) for c in ds.cell.values]
 
 
 def fig7_stability_map(data):
