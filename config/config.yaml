@@ -123,14 +123,16 @@ stability_map:
   md:
     kernel: smooth                # its third derivative is continuous (fig9's claim)
     h: 3.0
-    seeds: [1, 2, 3, 4, 5]
-    a_curv: [0.1, 1.0, 10.0]      # MD confirms at these a_curv (a subset of the map's)
+    seeds: [1, 2, 3]
+    # An amplitude sweep at each point tells stable, floppy and unstable apart: the bond
+    # change's doubling time against the rms of the initial displacements (docs/methods.md).
+    amplitudes: [0.005, 0.01, 0.02, 0.04, 0.08]
+    a_curv: [0.1, 1.0, 10.0]      # MD at these a_curv (a subset of the map's)
     run:                          # each box's perturbed stress-free lattice, as fig4
       integrator: rk4
       dt: 0.05
-      steps: 40000
-      stride: 500
-      displacement_rms: 0.02
+      steps: 30000                # t = 1500: the floppy law's doubling at the small
+      stride: 100                 # amplitudes falls within it; a frame every t = 5
       skin: 0.3
 
 # Energy conservation with the curvature term (fig9): Lucy's function against the smooth one.

@@ -147,10 +147,12 @@ properties:
         propertyNames: {$ref: "#/$defs/name"}
         additionalProperties: {$ref: "#/$defs/cells_per_lattice"}
       md:
-        description: MD confirmation of the map at one kernel and h (omit for no MD verdicts)
+        description: >-
+          the map's MD at one kernel and h, an amplitude sweep at each point (omit for no MD
+          verdicts)
         type: object
         additionalProperties: false
-        required: [kernel, h, seeds, a_curv, run]
+        required: [kernel, h, seeds, amplitudes, a_curv, run]
         properties:
           kernel: {$ref: "#/$defs/kernel"}
           h: {type: number, exclusiveMinimum: 0}
@@ -159,11 +161,17 @@ properties:
             minItems: 1
             uniqueItems: true
             items: {type: integer, minimum: 0}
+          amplitudes:
+            description: rms of the initial random displacements, increasing
+            type: array
+            minItems: 2
+            uniqueItems: true
+            items: {type: number, exclusiveMinimum: 0}
           a_curv:
             type: array
             uniqueItems: true
             items: {type: number, exclusiveMinimum: 0}
-          run: {$ref: "#/$defs/md_run"}
+          run: {$ref: "#/$defs/swept_run"}
   energy_conservation:
     description: energy error with the curvature term, Lucy's function against the smooth one
     type: object
@@ -535,6 +543,17 @@ $defs:
       seed: {type: integer, minimum: 0, description: seed of the initial displacements}
       displacement_rms: {type: number, minimum: 0, description: rms initial displacement}
       skin: {type: number, minimum: 0, description: Verlet skin of the pair list}
+  swept_run:
+    description: how an MD run of an amplitude sweep is integrated (the sweep sets the rms)
+    type: object
+    additionalProperties: false
+    required: [integrator, dt, steps, stride, skin]
+    properties:
+      integrator: {$ref: "#/$defs/integrator"}
+      dt: {type: number, exclusiveMinimum: 0}
+      steps: {type: integer, minimum: 1}
+      stride: {type: integer, minimum: 1}
+      skin: {type: number, minimum: 0}
   md_run:
     description: how an MD run from the perturbed perfect lattice is integrated
     type: object

@@ -153,24 +153,34 @@ class LatticeDynamics:
 
 @dataclass(frozen=True, kw_only=True)
 class MapRun:
-    """How the stability map's MD runs are integrated (everything else is the map's)."""
+    """How the stability map's MD runs are integrated (everything else is the map's, the
+    amplitude the sweep's)."""
 
     integrator: str
     dt: float
     steps: int
     stride: int
-    displacement_rms: float
     skin: float
 
 
 @dataclass(frozen=True, kw_only=True)
+class PerturbedRun(MapRun):
+    """An MD run from the perfect lattice displaced at random with rms `displacement_rms`."""
+
+    displacement_rms: float
+
+
+@dataclass(frozen=True, kw_only=True)
 class MapMD:
-    """The stability map's MD confirmation: at each point, `seeds` runs of `run` with the
-    weight function `kernel` (one of the map's) at the range h (on the map's h grid)."""
+    """The stability map's MD: at each point, a run of `run` for every amplitude (the rms of
+    the initial random displacements) and seed, with the weight function `kernel` (one of
+    the map's) at the range h (on the map's h grid); the verdict follows from how the bond
+    change scales with the amplitude (`studies.stability.md_verdict`)."""
 
     kernel: str
     h: float
     seeds: tuple[int, ...]
+    amplitudes: tuple[float, ...]
     a_curv: tuple[float, ...]
     run: MapRun
 
@@ -337,7 +347,7 @@ class PairingMD:
     rho0_ratio: tuple[float, ...]
     seeds: tuple[int, ...]
     zone_points: int
-    run: MapRun
+    run: PerturbedRun
     drop_a_grad: float | None = None
 
 
@@ -691,6 +701,9 @@ def check_stability_map(smap):
     md = smap.md
     if md is None:
         return
+    if list(md.amplitudes) != sorted(md.amplitudes):
+        raise refusal("stability_map.md.amplitudes", f"must increase (the verdict reads them "
+                                                     f"in order), got {list(md.amplitudes)}")
     check_subset("stability_map.md.kernel", [md.kernel], smap.kernels, "stability_map.kernels")
     check_subset("stability_map.md.a_curv", md.a_curv, smap.a_curv, "stability_map.a_curv")
     grid = smap.h.values

@@ -59,9 +59,9 @@ TINY_CONFIG = {
         "a_curv": [1.0],
         "h": {"min": 3.0, "max": 3.0, "count": 1},
         "cells": {"few_k": {"square": [7, 7], "triangular": [7, 5], "hexagonal": [5, 3]}},
-        "md": {"kernel": "smooth", "h": 3.0, "seeds": [1, 2], "a_curv": [1.0],
-               "run": {"integrator": "rk4", "dt": 0.05, "steps": 200, "stride": 100,
-                       "displacement_rms": 0.02, "skin": 0.3}},
+        "md": {"kernel": "smooth", "h": 3.0, "seeds": [1, 2], "amplitudes": [0.01, 0.04],
+               "a_curv": [1.0], "run": {"integrator": "rk4", "dt": 0.05, "steps": 200,
+                                        "stride": 20, "skin": 0.3}},
     },
     "energy_conservation": {
         "kernels": ["lucy", "smooth", "m4"], "dts": [0.05, 0.1], "duration": 10.0,

@@ -7,7 +7,7 @@ import pytest
 from spamcore.claims import pressure as claims
 from spamcore.core import lattices
 from spamcore.core.potentials import Coefficients
-from spamcore.theory import pressure
+from spamcore.theory import lattice_dynamics, pressure, transforms
 
 CO = Coefficients(1.0, 1.0)
 
@@ -34,7 +34,8 @@ def test_density_potential_is_floppy_at_the_stress_free_density(lattice):
     points = 6
     spectra, _ = pressure.point_spectra(lattice, "lucy", 3.0, CO, [1.0], potentials=["rho"],
                                         points=points)
-    low, negative, zero, _ = spectra["rho"][0]
+    (low, negative, zero, _), approach = spectra["rho"][0]
+    assert np.isnan(approach)  # no negative mode, nothing to pair
     nb = len(lattices.lattice(lattice).primitive_basis)
     assert negative == 0 and zero >= (points**2 - 1) * nb  # nb constraints, 2nb coordinates
     assert pressure.verdict(negative, zero) == pressure.FLOPPY
@@ -75,7 +76,6 @@ def test_claims_follow_the_verdicts():
     assert claims.freezing_claim(ds).passed == bool(frozen.any())
     forced = ds.copy()
     forced["verdict"] = ds.verdict.where(ds.kernel != "smooth", pressure.UNSTABLE)
-    forced["unstable_k"] = ds.unstable_k.fillna(1.0)
     positive = claims.dehnen_aly_claims(forced)[1]
     assert positive.passed is False and any(k.startswith("smooth") for k in positive.measured)
     allfrozen = ds.copy()
@@ -84,32 +84,71 @@ def test_claims_follow_the_verdicts():
     assert claims.freezing_claim(allfrozen).passed
 
 
-def test_transform_claim_counts_each_unstable_point_as_the_point_by_point_reference():
-    """`dehnen_aly_claims` indexes the unstable points with numpy: the count of those with a
-    negative ŵ at an image is the one of selecting each point's row by name, whatever the
-    order of unstable_k's dimensions."""
+def _image_transform(kernel, lattice, k, h):
+    """The lowest ŵ over the images of k, written out: the reference of the sweep's."""
+    b = lattices.reciprocal_vectors(lattice)
+    n = np.array([(i, j) for i in range(-2, 3) for j in range(-2, 3)])
+    return float(transforms.transform(kernel, np.hypot(*(k + n @ b).T) * h).min())
+
+
+def test_the_sweep_records_each_unstable_points_lowest_image_transform():
+    """unstable_transform of every unstable point is the lowest ŵ over the images of its
+    wavevector, and the transform claim counts those below zero."""
     ds = pressure.sweep(["lucy", "smooth"], ["square", "hexagonal"], ["rho"], [2.5, 3.0],
                         [0.9, 0.96, 1.0], CO, zone_points=6)
     comp = ds.sel(rho0_ratio=[0.9, 0.96])
     unstable = comp.verdict == pressure.UNSTABLE
-    points = unstable.to_series()
-    expected = sum(claims.negative_transform_at(k, lat, comp.unstable_k.sel(
-        kernel=k, lattice=lat, potential=pot, h=h, rho0_ratio=r).values, h)[0] < 0
-        for (k, lat, pot, h, r), on in points.items() if on)
-    assert 0 < int(unstable.sum()) and 0 < expected
-    for order in (ds, ds.transpose("component", ...)):
-        measured = claims.dehnen_aly_claims(order)[0].measured
-        assert measured == f"{expected} of {int(unstable.sum())} unstable compressed points"
+    negative = 0
+    for (k, lat, pot, h, r), on in unstable.to_series().items():
+        at = comp.sel(kernel=k, lattice=lat, potential=pot, h=h, rho0_ratio=r)
+        if on:
+            value = _image_transform(k, lat, at.unstable_k.values, h)
+            assert float(at.unstable_transform) == value
+            negative += value < 0
+        else:
+            assert np.isnan(at.unstable_transform)
+    assert 0 < int(unstable.sum()) and 0 < negative
+    measured = claims.dehnen_aly_claims(ds)[0].measured
+    assert measured == (f"ŵ < 0 at an image for {negative} of {int(unstable.sum())} unstable "
+                        "compressed points")
 
 
-def test_lowest_transforms_equal_the_point_by_point_ones_with_points_repeated():
-    """Each distinct point is computed once; every point, repeated or not, gets the very
-    number `negative_transform_at` gives it."""
+def test_the_lowest_image_transform_is_computed_once_per_point_and_the_same_each_time():
     b = lattices.reciprocal_vectors("hexagonal")
-    ks = np.array([b[0] / 3, b[1] / 2, b[0] / 3, b[0] / 3, b[1] / 2])
-    kernels_at = ["lucy", "lucy", "lucy", "smooth", "lucy"]
-    lattices_at = ["hexagonal"] * 5
-    hs = [3.0, 3.0, 3.0, 3.0, 2.5]
-    expected = [claims.negative_transform_at(k, lat, kv, h)[0]
-                for k, lat, kv, h in zip(kernels_at, lattices_at, ks, hs, strict=True)]
-    assert claims.lowest_transforms(kernels_at, lattices_at, ks, hs) == expected
+    for k in (b[0] / 3, b[1] / 2):
+        first = pressure.lowest_image_transform("lucy", "hexagonal", k, 3.0)
+        assert pressure.lowest_image_transform("lucy", "hexagonal", k.copy(), 3.0) == first
+        assert first[0] == _image_transform("lucy", "hexagonal", k, 3.0)
+
+
+def test_the_literature_claims_as_their_authors_state_them():
+    """Dehnen & Aly: no pairing for ŵ ≥ 0 (the Wendland functions); Swegle et al.: the sign
+    of σ w″(b) — their 1D criterion meets the 2D lattice's verdicts only in part."""
+    ds = pressure.sweep(["lucy", "wendland_c4"], ["square"], ["rho"], [2.5, 3.0],
+                        [0.9, 1.0, 1.1], CO, zone_points=12)
+    stated = claims.dehnen_aly_as_stated(ds)
+    assert stated.source == "literature" and "Dehnen" in stated.reference
+    assert stated.passed and stated.measured["pairing points of the kernels with ŵ ≥ 0"] == 0
+    swegle = claims.swegle_claim(ds)
+    assert swegle.source == "literature" and "Swegle" in swegle.reference
+    assert set(swegle.measured) >= {"agrees in tension", "agrees in compression"}
+    lobes = claims.lobes_against_shells(ds)
+    assert lobes.source == "ours" and "lucy square" in lobes.measured
+
+
+def test_a_pairing_mode_brings_nearest_neighbours_together():
+    """The square lattice's longitudinal X mode moves neighbours straight at each other
+    (approach 2); its transverse one moves them across their bonds (0); a long longitudinal
+    wave moves them towards each other little."""
+    b = lattices.reciprocal_vectors("square")
+    approach = lattice_dynamics.bond_approach
+    assert approach("square", 0.5 * b[0], np.array([1.0, 0.0])) == pytest.approx(2.0)
+    assert approach("square", 0.5 * b[0], np.array([0.0, 1.0])) == pytest.approx(0.0, abs=1e-12)
+    assert approach("square", 0.01 * b[0], np.array([1.0, 0.0])) < 0.1
+
+
+def test_compressed_lucy_pairs_and_wendland_does_not():
+    ds = pressure.sweep(["lucy", "wendland_c6"], ["square"], ["rho"], [3.0], [0.8], CO,
+                        zone_points=12)
+    assert bool(ds.pairing.sel(kernel="lucy").all())
+    assert not bool(ds.pairing.sel(kernel="wendland_c6").any())

@@ -36,13 +36,25 @@ def test_every_claim_has_the_report_fields():
         json.dumps(report)  # serialisable
         assert report["claims"]
         for c in report["claims"]:
-            assert {"claim", "expected", "measured", "tolerance", "passed", "status"} <= set(c)
+            assert {"claim", "source", "reference", "expected", "measured", "tolerance",
+                    "passed", "status"} <= set(c)
             assert c["status"] in ("pass", "fail")
 
 
 def test_a_claim_is_built_with_keywords_only():
     with pytest.raises(TypeError):
-        Claim("x", "claim", "expected", 1.0, "tolerance", True)
+        Claim("x", "claim", "paper", "expected", 1.0, "tolerance", True)
+
+
+def test_a_claim_names_its_source_and_one_that_cannot_decide_says_why():
+    common = dict(id="x", claim="c", expected="e", measured=1.0, tolerance="t")
+    with pytest.raises(ValueError, match="source must be one of"):
+        Claim(**common, source="folklore", passed=True)
+    with pytest.raises(ValueError, match="names its reference"):
+        Claim(**common, source="literature", passed=True)
+    with pytest.raises(ValueError, match="says why"):
+        Claim(**common, source="ours", passed=None)
+    assert Claim(**common, source="paper", passed=True).reference == "Hoover & Hoover (2005)"
 
 
 def test_a_wrong_order_is_reported_as_failing():
@@ -88,7 +100,8 @@ def test_markdown_table_counts():
 
 
 def test_the_explanation_of_a_disagreement_is_in_the_table():
-    claim = Claim(id="x", claim="methods agree", expected="same", measured={"LD": "unstable"},
+    claim = Claim(id="x", claim="methods agree", source="ours", expected="same",
+                  measured={"LD": "unstable"},
                   tolerance="tol", passed=False, details={"why": "soft shear"})
     text, counts = tables.markdown_table([tables.report("fig7", [claim], {})])
     assert "why: soft shear" in text and counts["fail"] == 1
@@ -100,24 +113,26 @@ def test_captions_read_the_report_when_rendered(tmp_path):
     path = tmp_path / "fig.json"
     caption = tables.Caption("**Fig.** text", path)
     assert caption.rst() == "**Fig.** text\n\nNo validation entry checks this figure."
-    claims = [Claim(id="a", claim="ρ_i *ordered* | sq_", expected="x > y",
+    claims = [Claim(id="a", claim="ρ_i *ordered* | sq_", source="paper", expected="x > y",
                     measured={"h=2": 1.5, "why": "`x`"}, tolerance="exact", passed=True),
-              Claim(id="b", claim="second", expected="3", measured=2.0, tolerance="10 %",
-                    passed=False)]
+              Claim(id="b", claim="second", source="ours", expected="3", measured=2.0,
+                    tolerance="10 %", passed=False)]
     tables.write_report(path, "fig", claims, {})
     text = caption.rst()
     assert "1 of 2 claims pass" in text
     assert "**pass**" in text and "**fail**" in text and "h=2: 1.5" in text
     html = publish_parts(text, writer="html", settings_overrides={"halt_level": 2})["body"]
-    assert "<strong>pass</strong> — ρ_i *ordered* | sq_: measured h=2: 1.5" in html
+    assert "<strong>pass</strong> (paper) — ρ_i *ordered* | sq_: measured h=2: 1.5" in html
     assert repr(caption) == f"Caption({str(path)!r})"  # the same for every run: no trigger
 
 
 def test_the_outcome_counts_claims_per_figure_and_links_each(tmp_path):
     from docutils.core import publish_parts
 
-    claims = [Claim(id="a", claim="c", expected="e", measured=1.0, tolerance="t", passed=True),
-              Claim(id="b", claim="c", expected="e", measured=1.0, tolerance="t", passed=None)]
+    claims = [Claim(id="a", claim="c", source="paper", expected="e", measured=1.0,
+                    tolerance="t", passed=True),
+              Claim(id="b", claim="c", source="ours", expected="e", measured=1.0,
+                    tolerance="t", passed=None, details={"why": "the grid misses h"})]
     tables.write_report(tmp_path / "fig1.json", "fig1", claims, {})
     tables.write_report(tmp_path / "check.json", "check", claims[:1], {})
     outcome = tables.Outcome([("fig1", tmp_path / "fig1.json", "fig1.png"),

@@ -93,7 +93,8 @@ def test_findings_say_every_claim_of_the_run_with_its_numbers_and_why(tiny_run):
         report = json.loads((tiny_run / f"results/reports/{name}.json").read_text())
         assert f"## {name}\n" in findings
         for claim in report["claims"]:
-            assert f"**{claim['status']}** — {claim['claim']}" in findings
+            assert f"**{claim['status']}** ({claim['source']}" in findings
+            assert claim["claim"] in findings
             why = claim["details"].get("why")
             if why:
                 assert why in findings
@@ -410,7 +411,17 @@ def test_stability_map_and_curvature_md(tiny_run):
             assert smap[name].attrs["long_name"], name
         assert smap.md_verdict.dims == ("lattice", "combination", "cell")
         assert (smap.md_verdict.sel(combination="rho a_c=0") != -2).all()  # MD was run
-    for figure in ("fig7_stability_map", "fig8_curvature_md", "fig9_energy_conservation"):
+        verdicts = {int(v) for v in smap.ld_verdict.values.ravel()}
+        assert verdicts <= {2, 1, 0, -3}  # stable, floppy, unstable, no theory
+    with xr.open_dataset(tiny_run / "results/data/floppy_md.nc") as floppy:
+        assert floppy.melting_time.dims == ("point", "amplitude", "seed")
+        for name in ("melting_time", "doubling_time", "growth_rate", "md_verdict",
+                     "ld_verdict"):
+            assert floppy[name].attrs["long_name"], name
+        assert list(floppy.amplitude.values) == [0.01, 0.04]
+        assert all(str(w) for w in floppy.md_why.values)
+    for figure in ("fig7_stability_map", "fig8_curvature_md", "fig9_energy_conservation",
+                   "fig19_floppy_modes"):
         assert (tiny_run / f"results/figures/{figure}.png").stat().st_size > 10_000
         report = json.loads((tiny_run / f"results/reports/{figure}.json").read_text())
         assert report["claims"]

@@ -6,7 +6,7 @@ Input: the Dataset of `studies.conservation.study`.
 
 import numpy as np
 
-from spamcore.claims import Claim, not_evaluated
+from spamcore.claims import OURS, PAPER, Claim, not_evaluated
 from spamcore.core import kernels
 
 JUMP_RATIO = {"lucy": 10.0, "smooth": 3.0}  # crossing steps' |ΔE| over the others': ≥ / <
@@ -30,14 +30,15 @@ def fig9_energy_conservation(data):
     jumps where a pair crosses r = h (its w‴ jumps there)."""
     ds = data["energy_conservation"]
     if not set(JUMP_RATIO) <= set(ds.kernel.values):
-        return [not_evaluated(id="smooth_conserves_energy", claim="claim (c)", expected="",
+        return [not_evaluated(source=PAPER,
+                              id="smooth_conserves_energy", claim="claim (c)", expected="",
                               tolerance="", why="needs both kernels")]
     lucy, smooth = (ds.max_energy_error.sel(kernel=k) for k in JUMP_RATIO)
     orders = {k: order(ds, k) for k in JUMP_RATIO}
     ratios = {k: jump_ratio(ds, k) for k in JUMP_RATIO}
     continuity = kernels.kernel("smooth").continuity
     return [
-        Claim(id="smooth_conserves_energy",
+        Claim(source=PAPER, id="smooth_conserves_energy",
               claim="With the curvature term, energy is conserved accurately with the smooth "
                     f"weight function ({continuity} continuous derivatives) and not with Lucy's",
               expected="smooth error below Lucy's at every dt; smooth converges at RK4's order",
@@ -46,7 +47,7 @@ def fig9_energy_conservation(data):
                         "order Lucy": orders["lucy"], "order smooth": orders["smooth"]},
               tolerance=f"every dt; smooth order ≥ {RK4_ORDER:g}",
               passed=bool((smooth < lucy).values.all()) and orders["smooth"] >= RK4_ORDER),
-        Claim(id="lucy_jumps_at_range",
+        Claim(source=OURS, id="lucy_jumps_at_range",
               claim="The cause is the discontinuity of Lucy's w‴ at r = h: the energy jumps on "
                     "the steps where a pair crosses h",
               expected=f"Lucy: mean |ΔE| per step ≥ {JUMP_RATIO['lucy']:g}× larger on crossing "
@@ -67,7 +68,7 @@ def continuity_claims(ds):
     ratios = {k: jump_ratio(ds, k) for k in expect}
     agree = {k: (ratios[k] >= JUMP_RATIO["lucy"]) if jumps else (ratios[k] < JUMP_RATIO["smooth"])
              for k, jumps in expect.items()}
-    return [Claim(id="energy_jumps_where_w3_jumps",
+    return [Claim(source=OURS, id="energy_jumps_where_w3_jumps",
                   claim="(extension) Every kernel whose w‴ jumps (Lucy's at h, the cubic "
                         "B-spline at h/2 and h) makes the energy jump when a pair crosses "
                         "there; the others do not",

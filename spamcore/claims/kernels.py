@@ -8,7 +8,7 @@ Input: the Dataset of `theory.transforms.sweep`.
 
 import numpy as np
 
-from spamcore.claims import Claim
+from spamcore.claims import DEHNEN_ALY, LITERATURE, WENDLAND, Claim
 from spamcore.core import kernels
 
 
@@ -25,20 +25,22 @@ def fig15_kernel_transforms(data):
     somewhere where it does not."""
     ds = data["kernel_transforms"]
     out = []
-    for expected, claim_id, words in (
+    for expected, claim_id, words, reference in (
             (True, "wendland_transforms_positive",
-             "The Wendland functions (the smooth one among them) have a positive 2D Fourier "
-             "transform: they cannot pair"),
+             "Wendland: the Wendland functions (the smooth one among them) have a positive 2D "
+             "Fourier transform, so Dehnen & Aly's pairing cannot occur with them",
+             f"{WENDLAND}; {DEHNEN_ALY}"),
             (False, "lucy_and_b_splines_transforms_turn_negative",
-             "Lucy's function and the B-splines have a 2D Fourier transform with negative "
-             "lobes")):
+             "Lucy's function (Wendland's ψ_{2,1}, positive definite in 1D only) and the "
+             "B-splines (Dehnen & Aly) have a 2D Fourier transform with negative lobes",
+             f"{WENDLAND}; {DEHNEN_ALY}")):
         names = [k for k in ds.kernel.values
                  if kernels.kernel(str(k)).positive_definite is expected]
         if not names:
             continue
         negative = {k: bool(np.isfinite(ds.first_negative_kh.sel(kernel=k))) for k in names}
         out.append(Claim(
-            id=claim_id, claim=words,
+            source=LITERATURE, reference=reference, id=claim_id, claim=words,
             expected=("ŵ(kh) > 0 for every kh ≤ kh_max" if expected else
                       "ŵ(kh) < 0 for some kh ≤ kh_max"),
             measured=_words(ds, names),

@@ -6,12 +6,13 @@ returns a list of `Claim`.  Tolerances are fixed here, from the paper's wording.
 
 import numpy as np
 
-from spamcore.claims import Claim, intervals, not_evaluated, order_mask, ranges
+from spamcore.claims import OURS, PAPER, Claim, intervals, not_evaluated, order_mask, ranges
 from spamcore.core import kernels
 from spamcore.theory.lattice_sums import einstein_constant_quadrature
 
 ROUND_OFF = 1e-12  # relative size of "zero" for symmetry results
-INTEGRAL_FORMULA = {"lucy": "90/(7πh⁴)", "smooth": "70/(3πh⁴)"}  # as the paper writes them
+# the integrated Einstein estimates: the paper's for Lucy's function, ours for the smooth one
+INTEGRAL_FORMULA = {"lucy": ("90/(7πh⁴)", PAPER), "smooth": ("70/(3πh⁴)", OURS)}
 PAPER_LATTICES = ("square", "triangular", "hexagonal")  # the lattices the paper's claims name
 
 
@@ -36,11 +37,12 @@ def _order_at(ds, variable, h, order, *, id, claim, kernel="lucy"):
     expected = " > ".join(order)
     sel = _at(ds, h)
     if sel is None or not _has(ds, kernel, order):
-        return not_evaluated(id=id, claim=claim, expected=expected, tolerance="strict order",
+        return not_evaluated(source=PAPER,
+                             id=id, claim=claim, expected=expected, tolerance="strict order",
                              why=f"needs h = {h} and {kernel} × {list(order)} in the data")
     values = {lat: float(sel[variable].sel(kernel=kernel, lattice=lat)) for lat in order}
     measured_order = sorted(values, key=values.get, reverse=True)
-    return Claim(id=id, claim=claim, expected=expected,
+    return Claim(source=PAPER, id=id, claim=claim, expected=expected,
                  measured={"order": " > ".join(measured_order), **values},
                  tolerance="strict order", passed=measured_order == list(order))
 
@@ -52,13 +54,13 @@ def _density_error(ds):
     tolerance = "10^-2.5 ≤ error ≤ 10^-1.5 (0.32 % to 3.2 %)"
     sel = _at(ds, 3.0)
     if sel is None or not _has(ds):
-        return not_evaluated(id="error_at_h3", claim=claim, expected=expected,
+        return not_evaluated(source=PAPER, id="error_at_h3", claim=claim, expected=expected,
                              tolerance=tolerance, why="needs h = 3 and Lucy × three lattices")
     errors = np.abs(_paper(sel).density.sel(kernel="lucy") - 1.0)
     largest = float(errors.max())
     details = {str(lat): float(e) for lat, e in zip(errors.lattice.values, errors.values,
                                                      strict=True)}
-    return Claim(id="error_at_h3", claim=claim, expected=expected, measured=largest,
+    return Claim(source=PAPER, id="error_at_h3", claim=claim, expected=expected, measured=largest,
                  tolerance=tolerance, passed=10**-2.5 <= largest <= 10**-1.5,
                  details={"error_by_lattice": details})
 
@@ -77,7 +79,7 @@ def _einstein_order(ds):
     order = ("integrated", "triangular", "square", "hexagonal")
     claim = "Top to bottom, Lucy: integrated > triangular > square > hexagonal, for all h"
     if not _has(ds):
-        return not_evaluated(id="order", claim=claim, expected=" > ".join(order),
+        return not_evaluated(source=PAPER, id="order", claim=claim, expected=" > ".join(order),
                              tolerance="every h of the grid", why="needs Lucy × three lattices")
     lucy = ds.sel(kernel="lucy")
     values = {lat: lucy.kappa_einstein.sel(lattice=lat).values for lat in order[1:]}
@@ -87,7 +89,7 @@ def _einstein_order(ds):
     broken = [f"{hi} > {lo} fails for h in {ranges(h, ~(values[hi] > values[lo]))}"
               for hi, lo in zip(order[:-1], order[1:], strict=True)
               if not (values[hi] > values[lo]).all()]
-    return Claim(id="order", claim=claim, expected=" > ".join(order),
+    return Claim(source=PAPER, id="order", claim=claim, expected=" > ".join(order),
                  measured={"holds at": f"{mask.sum()} of {mask.size} h values",
                            "fails for h in": intervals(h, ~mask)},
                  tolerance="every h of the grid", passed=bool(mask.all()),
@@ -99,22 +101,23 @@ def _kappa_at_h3(ds):
     claim = "κ_Einstein ≃ 0.05 at h = 3 (Lucy; three lattices and the integrated estimate)"
     sel = _at(ds, 3.0)
     if sel is None or not _has(ds):
-        return not_evaluated(id="kappa_at_h3", claim=claim, expected="0.05", tolerance="±0.005",
+        return not_evaluated(source=PAPER,
+                             id="kappa_at_h3", claim=claim, expected="0.05", tolerance="±0.005",
                              why="needs h = 3 and Lucy × three lattices")
     values = {lat: float(sel.kappa_einstein.sel(kernel="lucy", lattice=lat))
               for lat in PAPER_LATTICES}
     values["integrated"] = float(sel.kappa_integrated.sel(kernel="lucy"))
     worst = max(values.values(), key=lambda v: abs(v - 0.05))
-    return Claim(id="kappa_at_h3", claim=claim, expected="0.05", measured=values,
+    return Claim(source=PAPER, id="kappa_at_h3", claim=claim, expected="0.05", measured=values,
                  tolerance="±0.005 (one figure)", passed=abs(worst - 0.05) <= 0.005)
 
 
 def _integral(ds, kernel):
-    formula = INTEGRAL_FORMULA[kernel]
+    formula, source = INTEGRAL_FORMULA[kernel]
     h = ds.h.values
     quad = np.array([einstein_constant_quadrature(kernel, x) for x in h])
     rel = float(np.max(np.abs(kernels.integrated_einstein_constant(kernel, h) / quad - 1)))
-    return Claim(id=f"integral_{kernel}",
+    return Claim(source=source, id=f"integral_{kernel}",
                  claim=f"∫(x w′/r)² 2πr dr = {formula} for the {kernel} function (against "
                        "quadrature)",
                  expected=formula, measured=rel,
@@ -134,7 +137,7 @@ def _integrated_resembles_sums(ds):
            f"{worst.lattice.values[0]} lattice at h = {float(worst.h[0]):g}, "
            f"{float(rel.max()):.0%}, where πh² − 1 = {np.pi * float(worst.h[0]) ** 2 - 1:.0f} "
            "neighbours stand for the integral") if float(rel.max()) > 0.10 else ""
-    return Claim(id="integrated_resembles_sums",
+    return Claim(source=PAPER, id="integrated_resembles_sums",
                  claim="The integrated estimate closely resembles the lattice sums for all "
                        "three lattices (largest |κ_lattice/κ_integrated − 1| over the h grid, "
                        "Lucy)",
@@ -164,9 +167,11 @@ def fig3_bulk_modulus(data):
     c44 = float(np.abs(paper.C44).max()) / scale
     tolerance = f"relative to max C11, ≤ {ROUND_OFF:g} (round-off)"
     return [
-        Claim(id="C11_equals_C12", claim="C11 = C12 for all three lattices, every h and kernel",
+        Claim(source=PAPER,
+              id="C11_equals_C12", claim="C11 = C12 for all three lattices, every h and kernel",
               expected="0", measured=c11_c12, tolerance=tolerance, passed=c11_c12 <= ROUND_OFF),
-        Claim(id="C44_vanishes", claim="C44 = 0 for all three lattices, every h and kernel",
+        Claim(source=PAPER,
+              id="C44_vanishes", claim="C44 = 0 for all three lattices, every h and kernel",
               expected="0", measured=c44, tolerance=tolerance, passed=c44 <= ROUND_OFF),
         _order_at(ds, "bulk_modulus", 2.1, ("hexagonal", "square", "triangular"),
                   id="order_at_h2.1",

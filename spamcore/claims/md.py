@@ -9,7 +9,7 @@ are fixed here.
 
 import numpy as np
 
-from spamcore.claims import Claim, not_evaluated
+from spamcore.claims import OURS, PAPER, Claim, not_evaluated
 from spamcore.core import analysis
 from spamcore.core.analysis import ENERGY_TOLERANCE, NO_VERDICT_ENERGY_ERROR
 from spamcore.studies.melting import spread
@@ -38,13 +38,15 @@ def _melts_within(melting, scene, threshold, *, id, claim, should_melt):
     expected = "every replica melts" if should_melt else "no replica melts"
     tolerance = f"melting criterion rms_bond_change ≥ {threshold:g} b, all seeds and boxes"
     if times is None:
-        return not_evaluated(id=id, claim=claim, expected=expected, tolerance=tolerance,
+        return not_evaluated(source=PAPER,
+                             id=id, claim=claim, expected=expected, tolerance=tolerance,
                              why=f"no replicas of {scene}")
     duration = melting.run_duration.sel(scene=scene).values
     melted = np.isfinite(times.values) & (times.values <= duration)
     ok = bool(melted.all()) if should_melt else not bool(melted.any())
     measured = {"melted": f"{int(melted.sum())} of {melted.size} replicas", **_by_box(times)}
-    return Claim(id=id, claim=claim, expected=expected, measured=measured, tolerance=tolerance,
+    return Claim(source=PAPER,
+                 id=id, claim=claim, expected=expected, measured=measured, tolerance=tolerance,
                  passed=ok)
 
 
@@ -58,7 +60,7 @@ def energy_claim(name, ds):
     """The run's largest relative energy error is at most ENERGY_TOLERANCE."""
     err = float(np.abs(ds.energy_error).max())
     growth = analysis.energy_error_growth(ds.time.values, ds.energy_error.values)
-    return Claim(id=f"energy_{name}",
+    return Claim(source=OURS, id=f"energy_{name}",
                  claim=f"Energy is conserved in scene {name} ({ds.attrs['integrator']}, "
                        f"dt = {ds.attrs['dt']:g}, {steps_run(ds)})",
                  expected=f"|ΔE/E0| ≤ {ENERGY_TOLERANCE:g}",
@@ -86,7 +88,7 @@ def einstein_periods_claim(ds):
         f"{analysis.einstein_period(0.05, a['mass']):.3g} with κ = 0.05: t = {duration:g} "
         f"holds {periods:.0f} and {nominal:.0f} periods; 80 periods would need t = "
         f"{80 * analysis.einstein_period(0.05, a['mass']):.0f}")
-    return Claim(id="einstein_periods",
+    return Claim(source=PAPER, id="einstein_periods",
                  claim=f"κ_Einstein ≃ 0.05 makes {a['steps']} steps of dt = {a['dt']:g} about "
                        "80 Einstein vibrational periods 2π(m/κ)^½",
                  expected="80",
@@ -118,13 +120,14 @@ def _later_than_fig4(melting, threshold):
              "seed and box of fig4")
     with_grad, without = (_melting(melting, s, threshold) for s in ("fig5", "fig4"))
     if with_grad is None or without is None:
-        return not_evaluated(id="later_than_fig4", claim=claim,
+        return not_evaluated(source=PAPER, id="later_than_fig4", claim=claim,
                              expected="t_melt(fig5) > t_melt(fig4)",
                              tolerance="every seed and box",
                              why="needs replicas of fig4 and fig5")
     never = [np.where(np.isnan(t.values), np.inf, t.values) for t in (with_grad, without)]
     later = never[0] > never[1]
-    return Claim(id="later_than_fig4", claim=claim, expected="t_melt(fig5) > t_melt(fig4)",
+    return Claim(source=PAPER,
+                 id="later_than_fig4", claim=claim, expected="t_melt(fig5) > t_melt(fig4)",
                  measured=f"{int(later.sum())} of {later.size} replicas",
                  tolerance="every seed and box", passed=bool(later.all()))
 
@@ -156,7 +159,7 @@ def error_until(ds, t):
     return float(err.max() if np.isnan(t) else err.sel(time=slice(None, t)).max())
 
 
-def _curvature_run(lattice, with_c, without, threshold):
+def _curvature_run(lattice, with_c, without, threshold, smap=None):
     claim = (f"The curvature potential stabilises the {lattice} lattice: with Φ_ρ + Φ_∇∇ρ it "
              "does not melt in a run as long as fig5_long; without Φ_∇∇ρ it does")
     expected = "curvature run never melts; the run without it melts"
@@ -165,7 +168,8 @@ def _curvature_run(lattice, with_c, without, threshold):
                  "of the run)")
     id = f"curvature_md_{lattice}"
     if with_c is None or without is None:
-        return not_evaluated(id=id, claim=claim, expected=expected, tolerance=tolerance,
+        return not_evaluated(source=PAPER,
+                             id=id, claim=claim, expected=expected, tolerance=tolerance,
                              why=f"needs scenes fig8_{lattice} and fig8_{lattice}_nocurv")
     runs = (("with curvature", with_c), ("without", without))
     times = {name: float(ds.melting_time.sel(threshold=threshold, method="nearest"))
@@ -175,14 +179,47 @@ def _curvature_run(lattice, with_c, without, threshold):
                 **{f"|ΔE/E0| to verdict, {k}": v for k, v in errors.items()},
                 "run with curvature": steps_run(with_c), "run without": steps_run(without)}
     if max(errors.values()) > NO_VERDICT_ENERGY_ERROR:
-        return Claim(id=id, claim=claim, expected=expected, measured=measured,
+        return Claim(source=PAPER, id=id, claim=claim, expected=expected, measured=measured,
                      tolerance=tolerance, passed=None,
                      details={"why": f"energy error above {NO_VERDICT_ENERGY_ERROR:g}: "
                                      "integrator failure"})
-    return Claim(id=id, claim=claim, expected=expected, measured=measured, tolerance=tolerance,
+    why = _curvature_why(lattice, times["with curvature"], times["without"])
+    return Claim(source=PAPER,
+                 id=id, claim=claim, expected=expected, measured=measured, tolerance=tolerance,
                  passed=np.isnan(times["with curvature"]) and not np.isnan(times["without"]),
-                 details={"why": _curvature_why(lattice, times["with curvature"],
-                                                times["without"])})
+                 details={"why": why and why + _theory_of_the_same_model(smap, with_c)})
+
+
+def _theory_of_the_same_model(smap, run):
+    """What lattice dynamics of the same model (fig7's map: kernel, h, a_c and lattice of the
+    run) finds in each of the map's boxes, for the explanation of a curvature run ('' when
+    the map does not hold that model)."""
+    a = run.attrs
+    combination = f"rho_curv a_c={a['a_curv']:g}"
+    if (smap is None or a["kernel"] not in smap.kernel.values
+            or combination not in smap.combination.values
+            or not np.isclose(smap.h.values, a["h"]).any()):
+        return ""
+    theory = smap.sel(kernel=a["kernel"], lattice=a["lattice"], combination=combination).sel(
+        h=a["h"], method="nearest")
+    lat = a["lattice"]
+    extra = {str(c): int(theory.zero_modes.sel(cell=c)) - 2 for c in smap.cell.values}
+    boxes = "; ".join(f"{n} zero modes beyond the translations in the {c} box "
+                      f"({smap.attrs[f'cells_{c}_{lat}']}, admitting "
+                      f"{smap.attrs[f'admits_{c}_{lat}']})" for c, n in extra.items())
+    own = next((c for c in extra if smap.attrs[f"cells_{c}_{lat}"]
+                == f"{a['cells_x']}x{a['cells_y']}"), None)
+    if own is not None and extra[own] == 0:
+        reason = (f"the run's own box is the map's {own} box, where the harmonic lattice has no "
+                  "flat direction: its melting is anharmonic, at the amplitude "
+                  f"{a['displacement_rms']:g} and after the map's runs end")
+    elif any(n > 0 for n in extra.values()):
+        reason = ("the curvature term leaves these flat directions, so it cannot stabilise the "
+                  "lattice")
+    else:
+        reason = "a harmonically stable lattice that melts at this amplitude"
+    return (f". Lattice dynamics of the same model (fig7: {a['kernel']}, h = {a['h']:g}, "
+            f"a_c = {a['a_curv']:g}, stress-free) finds {boxes}: {reason}")
 
 
 def _curvature_why(lattice, with_c, without):
@@ -204,6 +241,8 @@ def _curvature_why(lattice, with_c, without):
 
 def fig8_curvature_md(data, threshold, lattices):
     """Fig. 8: with Φ_∇∇ρ each lattice survives the fig5_long run length; without, it melts.
-    Single runs (seed 1) of the scenes fig8_<lattice> and fig8_<lattice>_nocurv."""
+    Single runs (seed 1) of the scenes fig8_<lattice> and fig8_<lattice>_nocurv; where a run
+    contradicts it, the explanation cites the lattice dynamics of the same model in fig7's
+    map (`data["stability_map"]`, if it holds that model)."""
     return [_curvature_run(lat, data.get(f"md/fig8_{lat}"), data.get(f"md/fig8_{lat}_nocurv"),
-                           threshold) for lat in lattices]
+                           threshold, data.get("stability_map")) for lat in lattices]

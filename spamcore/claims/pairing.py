@@ -6,7 +6,7 @@ Input: the Datasets of `studies.pairing.study` and `theory.transforms.sweep`.
 
 import numpy as np
 
-from spamcore.claims import Claim
+from spamcore.claims import DEHNEN_ALY, LITERATURE, OURS, Claim
 from spamcore.theory import lattice_sums
 from spamcore.theory.pressure import UNSTABLE
 
@@ -36,7 +36,7 @@ def fig17_pairing(data):
     where = (f"{ds.attrs['lattice']} {ds.attrs['cells']} cells, h = {ds.attrs['h']:g}, "
              f"t = {ds.attrs['duration']:g}, {ds.sizes['seed']} seeds")
     return [
-        Claim(id="positive_transform_kernels_do_not_pair",
+        Claim(source=LITERATURE, reference=DEHNEN_ALY, id="positive_transform_kernels_do_not_pair",
               claim="Dehnen & Aly: a kernel whose Fourier transform is positive does not pair, "
                     "however compressed",
               expected="no pair (nearest neighbour closer than half a bond) in any run of a "
@@ -45,13 +45,13 @@ def fig17_pairing(data):
                         for k, neg in negative.items() if not neg},
               tolerance=where,
               passed=all(largest[k] == 0.0 for k, neg in negative.items() if not neg)),
-        Claim(id="pairs_only_where_theory_is_unstable",
+        Claim(source=OURS, id="pairs_only_where_theory_is_unstable",
               claim="(our check) MD pairs only where lattice dynamics of the same model finds "
                     "negative modes",
               expected="every compressed point with a pair is unstable in theory",
               measured=f"{unexplained} of {int(paired_points.sum())} paired points are not",
               tolerance=where, passed=unexplained == 0),
-        Claim(id="negative_transform_kernels_pair",
+        Claim(source=OURS, id="negative_transform_kernels_pair",
               claim="(our check) a kernel whose Fourier transform turns negative pairs at the "
                     "strongest compression of the sweep",
               expected=f"paired fraction > 0 at ρ0/ρ_s = {strongest:g}",
@@ -61,8 +61,36 @@ def fig17_pairing(data):
               passed=all(float(at_strongest.sel(kernel=k).max()) > 0
                          for k, neg in negative.items() if neg),
               details={"why": _lobes_why(ds, tr, negative, at_strongest)}),
+        classification_claim(ds, where),
         *drop_claims(ds, negative),
     ]
+
+
+def classification_claim(ds, where):
+    """fig16's classification of an unstable point as Dehnen & Aly's pairing (its most
+    negative mode brings nearest neighbours together at a |k + G| where ŵ < 0), checked
+    against MD of the same model: MD pairs where theory says pairing, and only there."""
+    comp = _compressed(ds)
+    md = (comp.paired_fraction.max("seed") > 0).values
+    theory = comp.theory_pairing.values
+    words = {f"{k} ρ0/ρ_s={r:g}": f"MD {'pairs' if a else 'no pairs'}, theory "
+                                  f"{'pairing' if b else 'no pairing'}"
+             for (k, r), a, b in zip(((str(k), float(r)) for k in comp.kernel.values
+                                      for r in comp.rho0_ratio.values),
+                                     md.ravel(), theory.ravel(), strict=True) if a != b}
+    ok = bool((md == theory).all())
+    return Claim(source=OURS, id="md_pairs_where_theory_pairs",
+                 claim="(ours) MD pairs exactly where the same model's lattice dynamics "
+                       "classifies the instability as Dehnen & Aly's pairing, from its most "
+                       "negative mode",
+                 expected="paired in MD ⇔ pairing mode in theory, every kernel and compression",
+                 measured={"points": int(md.size), "agree": int((md == theory).sum()),
+                           **words},
+                 tolerance=where, passed=ok,
+                 details={"why": "" if ok else
+                          "at these points the most negative mode and the MD's end state "
+                          "differ: the MD follows the fastest growing modes beyond the linear "
+                          "regime, or pairs from a mode that is not the most negative"})
 
 
 def _lobe(tr, kernel):
@@ -97,7 +125,7 @@ def drop_claims(ds, negative):
         return []
     clusters = {k: int(ds.drop_clusters.sel(kernel=k)) for k in negative}
     passed = all(c == 1 for k, c in clusters.items() if not negative[k])
-    return [Claim(id="drops_stay_one_body_without_negative_transform",
+    return [Claim(source=OURS, id="drops_stay_one_body_without_negative_transform",
                   claim="(our check) fig14's clumps come from pairing: with a kernel whose "
                         "Fourier transform is positive the drop ends as one body",
                   expected="1 cluster at the end for every kernel with ŵ > 0",

@@ -7,7 +7,7 @@ the dispersion h of the lattice-dynamics sweep.  Tolerances are fixed here.
 
 import numpy as np
 
-from spamcore.claims import Claim, intervals, listed, not_evaluated, ranges
+from spamcore.claims import OURS, PAPER, Claim, intervals, listed, not_evaluated, ranges
 from spamcore.core import lattices
 from spamcore.theory import elastic
 
@@ -31,7 +31,7 @@ def density_zero_modes(ld):
             if z.size:
                 ratios[f"{lat} {label} (N={n})"] = f"{z.min()}–{z.max()} zero modes"
                 ok &= bool((z >= n).all())
-    return Claim(id="density_zero_modes",
+    return Claim(source=OURS, id="density_zero_modes",
                  claim="The density potential alone supplies one constraint per particle "
                        "against two degrees of freedom, so the perfect lattices have (at least) "
                        "N zero modes — a floppy network that can flow without any restoring "
@@ -50,7 +50,7 @@ def gradient_no_shear_strength(el, kernel, h):
     c44 = el.C44.sel(potential="rho_grad")
     rel = float((np.abs(c44) / el.C11.sel(potential="rho_grad")).max())
     ok = grad <= ROUND_OFF and rel <= ROUND_OFF
-    return Claim(id="gradient_no_shear_strength",
+    return Claim(source=PAPER, id="gradient_no_shear_strength",
                  claim="The gradient potential gives no shear strength: simple shear (δx ∝ y) "
                        "of the square lattice leaves ∇ρ = 0, and C44 = 0 with Φ_ρ + Φ_∇ρ",
                  expected="|∇ρ| = 0 under shear; C44 = 0 on all lattices and h",
@@ -66,7 +66,7 @@ def curvature_vanishes_on_lattices(names, kernel, h):
     sheared = {lat: float(0.5 * np.sum(_shear_fields(lat, kernel, h, SHEAR)[:, 3:] ** 2))
                for lat in names}
     ok = max(perfect.values()) <= ROUND_OFF and min(sheared.values()) > 1e3 * ROUND_OFF
-    return Claim(id="curvature_vanishes_on_lattices",
+    return Claim(source=PAPER, id="curvature_vanishes_on_lattices",
                  claim=f"Φ_∇∇ρ vanishes for the {listed(names)} lattices but not under simple "
                        "shear",
                  expected="|ρxx − ρyy|, |2ρxy| = 0 at the sites; Φ_∇∇ρ per site > 0 at "
@@ -76,7 +76,7 @@ def curvature_vanishes_on_lattices(names, kernel, h):
                  tolerance=f"zero ≤ {ROUND_OFF:g}", passed=ok)
 
 
-def stabilises(ld, el, lattice, potential, *, id, claim):
+def stabilises(ld, el, lattice, potential, *, id, claim, source):
     """Stable by lattice dynamics (only the 2 translations are zero modes, every cell, every
     h) and by elastic theory (relaxed C44 > 0 at every h); not evaluated where JᵀJ is not
     the lattice's Hessian."""
@@ -85,7 +85,7 @@ def stabilises(ld, el, lattice, potential, *, id, claim):
     inexact = ~ld.hessian_exact.sel(lattice=lattice, potential=potential).values
     if inexact.any():
         return not_evaluated(
-            id=id, claim=claim, expected=expected, tolerance=tolerance,
+            source=source, id=id, claim=claim, expected=expected, tolerance=tolerance,
             why=f"a residual of {potential} does not vanish on the perfect {lattice} lattice "
                 f"(∇ρ, or A and B of the curvature term), so JᵀJ is not its Hessian, for h in "
                 f"{ranges(ld.h.values, inexact)}")
@@ -106,7 +106,8 @@ def stabilises(ld, el, lattice, potential, *, id, claim):
         "C44 = 0 (soft shear) for h in " + ", ".join(f"{a:g}–{b:g}"
                                                       for a, b in intervals(h, soft)),
     }
-    return Claim(id=id, claim=claim, expected=expected, measured=measured, tolerance=tolerance,
+    return Claim(source=source, id=id, claim=claim, expected=expected, measured=measured,
+                 tolerance=tolerance,
                  passed=not extra.any() and not soft.any(),
                  details={"why": _instability_why(ld, el, lattice, potential, extra, soft)})
 
@@ -146,9 +147,11 @@ def fig6_phonons(data):
     claims = [density_zero_modes(ld), gradient_no_shear_strength(el, kernel, h),
               curvature_vanishes_on_lattices([str(lat) for lat in ld.lattice.values], kernel, h)]
     claims += [stabilises(ld, el, str(lat), "rho_curv", id=f"curvature_stabilises_{lat}",
+                          source=PAPER,
                           claim=f"Φ_ρ + Φ_∇∇ρ stabilises the {lat} lattice")
                for lat in ld.lattice.values]
     claims += [stabilises(ld, el, str(lat), "rho_grad_curv", id=f"all_terms_stabilise_{lat}",
+                          source=OURS,
                           claim=f"(extension) Φ_ρ + Φ_∇ρ + Φ_∇∇ρ stabilises the {lat} lattice")
                for lat in ld.lattice.values]
     return claims

@@ -6,7 +6,7 @@ Inputs: `data["surface_tension"]` and `data["drops"]`, the Datasets of `studies.
 
 import numpy as np
 
-from spamcore.claims import Claim
+from spamcore.claims import OURS, PAPER, Claim
 from spamcore.theory import lattice_sums
 
 GAMMA_FLOOR = 1e-6  # |γ| below this is no surface tension (relaxations reach ~1e-9 forces)
@@ -25,7 +25,7 @@ def _late(ds, variable, a):
 def _with_gradient(ds):
     with_grad = ds.surface_energy.where(ds.a_grad > 0, drop=True)
     weakest = with_grad.where(with_grad == with_grad.min(), drop=True)
-    return Claim(id="surface_tension_with_gradient",
+    return Claim(source=PAPER, id="surface_tension_with_gradient",
                  claim="Φ_∇ρ provides a surface tension: γ > 0 at every a_∇ > 0",
                  expected="γ > 0 for every lattice, kernel, h and a_∇ > 0",
                  measured={"smallest gamma": float(with_grad.min()),
@@ -36,7 +36,7 @@ def _with_gradient(ds):
 
 def _without_gradient(ds):
     without = ds.surface_energy.sel(a_grad=0.0)
-    return Claim(id="no_surface_tension_without_gradient",
+    return Claim(source=PAPER, id="no_surface_tension_without_gradient",
                  claim="the usual density potential alone has no surface tension",
                  expected="γ = 0 at a_∇ = 0 for every lattice, kernel and h",
                  measured={"largest |gamma|": float(np.abs(without).max())},
@@ -46,7 +46,7 @@ def _without_gradient(ds):
 
 def _force_tolerance(ds):
     fmax = float(ds.residual_force.max())
-    return Claim(id="relaxations_reach_force_tolerance",
+    return Claim(source=OURS, id="relaxations_reach_force_tolerance",
                  claim="our check: every slab's lowest relaxation is a minimum to the tolerance",
                  expected="largest residual force component ≤ ftol",
                  measured={"largest residual force": fmax},
@@ -59,7 +59,7 @@ def _thickness(ds):
     relative = (change / np.maximum(ds.surface_energy, GAMMA_FLOOR)).where(
         change > GAMMA_FLOOR, 0.0)
     worst = float(relative.max())
-    return Claim(id="slab_thickness_converged",
+    return Claim(source=OURS, id="slab_thickness_converged",
                  claim="our choice: the slab is thick enough that γ does not depend on it",
                  expected="γ of a slab twice as thick equals γ",
                  measured={"largest relative change": worst,
@@ -101,12 +101,12 @@ def fig14_drops(data):
                   and _late(ds, "filling", a) >= COMPACT["filling"] for a in grads)
     final = {f"a_grad={a:g}": int(ds.clusters.sel(a_grad=a).isel(time=-1)) for a in grads}
     return [
-        Claim(id="drop_rounds_with_gradient",
+        Claim(source=PAPER, id="drop_rounds_with_gradient",
               claim="with Φ_∇ρ a square patch rounds towards a disc; without it, it does not",
               expected=f"hull P²/(4πA) ≤ {ROUND} with a_∇ > 0 and below the a_∇ = 0 value "
                        "(second half of the run)",
               measured=shape, tolerance="as stated", passed=rounds),
-        Claim(id="no_string_phase_with_gradient",
+        Claim(source=PAPER, id="no_string_phase_with_gradient",
               claim="Φ_∇ρ eliminates the tendency to form string-like phases",
               expected=f"with a_∇ > 0 the drop stays compact: aspect ≤ {COMPACT['aspect']} and "
                        f"filling ≥ {COMPACT['filling']} (second half of the run)",
@@ -114,7 +114,7 @@ def fig14_drops(data):
               details={"note": "these whole-drop measures see elongation and voids, not the "
                                "curved chains inside the a_∇ = 0 drop that fig14's snapshots "
                                "show"}),
-        Claim(id="particles_stay_distinct_with_gradient",
+        Claim(source=OURS, id="particles_stay_distinct_with_gradient",
               claim="our check: with Φ_∇ρ the drop stays one body of distinct particles",
               expected="one cluster (bonds < 1.5 nearest-neighbour distances) at the end of "
                        "the run",
@@ -157,7 +157,7 @@ def laplace_claim(ds):
     f, c = np.polyfit(1.0 / ds.radius.values, ds.pressure_jump.values, 1)
     gamma = float(ds.laplace_surface_energy)
     passed = bool(abs(f / gamma - 1.0) <= LAPLACE_TOLERANCE) if gamma > 0 else None
-    return Claim(id="laplace_law",
+    return Claim(source=OURS, id="laplace_law",
                  claim="the pressure jump across a drop's surface is Δp = γ/R (Laplace, 2D)",
                  expected="slope f of Δp against 1/R equals the slab's γ",
                  measured={"slope f": float(f), "intercept c": float(c), "gamma": gamma,

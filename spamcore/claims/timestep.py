@@ -7,7 +7,7 @@ Inputs: `data["accuracy_vs_cost"]` and `data["timestep_stability"]`, the Dataset
 
 import numpy as np
 
-from spamcore.claims import Claim
+from spamcore.claims import OURS, Claim
 from spamcore.core import integrators
 from spamcore.studies.timestep import PAPER_CHOICE, order
 
@@ -22,7 +22,7 @@ def _limit_claim(ds, integrator, variable, where):
                 for p in ds.potential.values for k in ds.kernel.values}
     worst = float(np.abs(ratio - 1.0).max())
     boundary = integrators.integrator(integrator).stability_boundary
-    return Claim(id=f"stability_limit_{integrator}_{where}",
+    return Claim(source=OURS, id=f"stability_limit_{integrator}_{where}",
                  claim=f"{integrator}: the largest stable dt ({where} displacements) is the "
                        f"Hessian estimate ω_max dt = {boundary:.4g}",
                  expected="dt_max / dt_estimate = 1 for every potential and kernel",
@@ -73,7 +73,7 @@ def order_claims(ds):
         else:
             ok = all(abs(v - expected) <= ORDER_TOLERANCE for v in slopes.values())
             text, tol = f"{expected:g}", f"±{ORDER_TOLERANCE:g}"
-        out.append(Claim(id=f"energy_order_{integ}",
+        out.append(Claim(source=OURS, id=f"energy_order_{integ}",
                          claim=f"{integ}: the largest energy error falls as dt^{expected:g}",
                          expected=f"slope {text} on the log-log chart", measured=slopes,
                          tolerance=tol, passed=ok))
@@ -115,7 +115,7 @@ def cheapest_claim(ds):
                 for s, per in evaluations.items() for i, c in per.items()}
     measured.update({f"{s} cheapest": (w[0] if len(w) == 1 else "tie: " + ", ".join(w))
                      if w else "none reaches the accuracy" for s, w in winners.items()})
-    return Claim(id="cheapest_at_required_accuracy",
+    return Claim(source=OURS, id="cheapest_at_required_accuracy",
                  claim=f"The paper's integrator ({PAPER_CHOICE[0]}) is the cheapest way to keep "
                        f"the energy error below {target:g} over {ds.attrs['duration']:g} time "
                        "units",

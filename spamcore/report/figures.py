@@ -179,6 +179,7 @@ def curvature_md_figure(study):
     figure = Figure(
         name="fig8_curvature_md", module="md", category=EXTENSIONS, subcategory=CURVATURE,
         data=tuple(f"md/{s}" for s in scenes),
+        evidence=(*(f"md/{s}" for s in scenes), "stability_map"),
         settings={"threshold": study.melting.threshold, "lattices": tuple(pairs)},
         caption=_fig8_caption(study, list(complete), scenes, study.scenes[scenes[0]]))
     return [figure], notes
@@ -203,19 +204,37 @@ def _fig7_caption(study):
     md = smap.md
     md_words = ("" if md is None else
                 f", and molecular dynamics of {_kernel_words(md.kernel)} at h = {md.h:g} "
-                f"({len(md.seeds)} seeds of {md.run.steps} {md.run.integrator} steps; red: all "
-                "melt within the run, orange: some, green: none, grey: energy error above "
-                f"{NO_VERDICT_ENERGY_ERROR:g}, so no verdict)")
+                f"({len(md.seeds)} seeds × {len(md.amplitudes)} amplitudes of "
+                f"{md.run.steps} {md.run.integrator} steps each, the verdict from how the bond "
+                "change scales with the amplitude, fig19; grey: an energy error above "
+                f"{NO_VERDICT_ENERGY_ERROR:g}, no verdict; light grey: the runs too short for "
+                "the effect)")
     return ("**Fig. 7 (extension).** Which lattice is stable under which potential, by three "
             "methods side by side, one model throughout "
             f"(a_ρ = {smap.coefficients.rho:g}, a_∇ = {smap.coefficients.grad:g}, a_c per "
-            "row): lattice dynamics (zero modes of the exact Hessian beyond the two "
-            "translations: red; none, but a soft shear branch ω ∝ k²: orange; stable: green) "
-            f"in the periodic boxes {cells}, and elastic theory (relaxed C44 > 0), over h for "
+            "row), each saying stable (green), floppy (orange) or unstable (red): lattice "
+            "dynamics (unstable: a negative mode of the exact Hessian; floppy: zero modes "
+            "beyond the two translations, or a soft shear branch ω ∝ k²) "
+            f"in the periodic boxes {cells}, and elastic theory (relaxed C44 > 0, = 0, < 0), "
+            "over h for "
             f"each weight function{md_words}. Rows: lattice × potential × curvature "
             "coefficient a_c. The legend lists the zone-boundary points each box admits; the "
             "validation table compares the MD with the theory of its own weight function at "
             "its h, and explains where they disagree.")
+
+
+def _fig19_caption(study):
+    md = study.stability_map.md
+    return ("**Fig. 19 (extension).** How the MD verdicts of fig7 are reached: at each point of "
+            "the map, runs from the stress-free lattice displaced at random with rms A = "
+            f"{', '.join(f'{a:g}' for a in md.amplitudes)} ({len(md.seeds)} seeds each, "
+            f"{md.run.steps} {md.run.integrator} steps of dt = {md.run.dt:g}), the median "
+            "melting time (solid) and doubling time of the bond change (dotted) against A; "
+            "colour: the lattice-dynamics verdict of the same model (green stable, orange "
+            "floppy, red unstable), marker: the MD verdict. An unstable lattice's bond change "
+            "grows at a rate that does not depend on A; a floppy one is driven along its zero "
+            "modes by second-order forces, so it doubles later as A shrinks, as A^-1/2 (grey); "
+            "a stable one keeps a bond change proportional to A.")
 
 
 def _fig9_caption(study):
@@ -368,7 +387,8 @@ REGISTRY = (
            subcategory=LATTICE_DYNAMICS, data=("lattice_dynamics",),
            evidence=("lattice_dynamics", "elastic"), caption=_fig6_caption),
     Figure(name="fig7_stability_map", module="stability_map", category=EXTENSIONS,
-           subcategory=LATTICE_DYNAMICS, data=("stability_map",), caption=_fig7_caption,
+           subcategory=LATTICE_DYNAMICS, data=("stability_map",),
+           evidence=("stability_map", "floppy_md"), caption=_fig7_caption,
            claims_need=("stability_map.md",)),
     curvature_md_figure,
     Figure(name="fig9_energy_conservation", module="conservation", category=EXTENSIONS,
@@ -398,6 +418,9 @@ REGISTRY = (
     Figure(name="fig17_pairing", module="pairing", category=EXTENSIONS,
            subcategory=WEIGHT_FUNCTIONS, data=("pairing_md", "kernel_transforms"),
            caption=_fig17_caption, needs=("pairing_md", "kernel_transforms")),
+    Figure(name="fig19_floppy_modes", module="stability_map", category=EXTENSIONS,
+           subcategory=LATTICE_DYNAMICS, data=("floppy_md",), caption=_fig19_caption,
+           needs=("stability_map.md",)),
     # new figures go here, before the timeline (made after every other output)
     Figure(name="fig18_study_timeline", module="timeline", claims=None, category=EXTENSIONS,
            subcategory=SPEED, data=("study_timeline",),

@@ -11,18 +11,26 @@ landing page, the outcome per figure (`Outcome`).
 import json
 from html import escape
 
-from spamcore.claims import FAIL, NOT_EVALUATED, PASS
+from spamcore.claims import FAIL, LITERATURE, NOT_EVALUATED, OURS, PAPER, PASS, SOURCES
 from spamcore.io import atomic_write_text
 from spamcore.provenance import plain
 
-HEADER = ("figure", "id", "claim", "expected", "measured", "tolerance", "status")
+HEADER = ("figure", "id", "source", "claim", "expected", "measured", "tolerance", "status")
 STATUSES = (PASS, FAIL, NOT_EVALUATED)
 PROVENANCE_KEYS = ("spamcore_version", "git_commit", "git_dirty")
+# what a status means for each source: a claim of the paper or the literature is held or
+# refuted, a check of ours passes or fails; either may be undecided
+OUTCOME_WORDS = {PAPER: ("held", "refuted", "not evaluated"),
+                 LITERATURE: ("held", "refuted", "not evaluated"),
+                 OURS: ("passed", "failed", "undecided")}
+SOURCE_WORDS = {PAPER: "the paper's claims", LITERATURE: "the literature's claims",
+                OURS: "our checks"}
 
 
 def claim_record(claim):
     """A Claim as a JSON-ready dict, with its status."""
-    record = plain({"id": claim.id, "claim": claim.claim, "expected": claim.expected,
+    record = plain({"id": claim.id, "claim": claim.claim, "source": claim.source,
+                    "reference": claim.reference, "expected": claim.expected,
                     "measured": claim.measured, "tolerance": claim.tolerance,
                     "passed": None if claim.passed is None else bool(claim.passed),
                     "details": claim.details})
@@ -68,13 +76,20 @@ def _cell(value):
 def measured_text(claim):
     """The measured value, with the explanation of a disagreement where the claim has one."""
     why = claim.get("details", {}).get("why")
-    return _cell(claim["measured"]) + (f" — why: {why}" if why else "")
+    shown = why and why != claim["measured"]
+    return _cell(claim["measured"]) + (f" — why: {why}" if shown else "")
+
+
+def source_text(claim):
+    """'paper', 'literature: Dehnen & Aly (2012), …' or 'ours'."""
+    cited = claim["source"] == LITERATURE and claim.get("reference")
+    return claim["source"] + (f": {claim['reference']}" if cited else "")
 
 
 def rows(reports):
-    """Table rows (figure, id, claim, expected, measured, tolerance, status) of reports."""
-    return [(r["figure"], c["id"], c["claim"], c["expected"], measured_text(c), c["tolerance"],
-             c["status"]) for r in reports for c in r["claims"]]
+    """Table rows (figure, id, source, claim, expected, measured, tolerance, status)."""
+    return [(r["figure"], c["id"], source_text(c), c["claim"], c["expected"], measured_text(c),
+             c["tolerance"], c["status"]) for r in reports for c in r["claims"]]
 
 
 def counts(claims):
@@ -82,13 +97,27 @@ def counts(claims):
     return {s: sum(c["status"] == s for c in claims) for s in STATUSES}
 
 
+def source_counts(claims):
+    """'the paper's claims: 20 held, 8 refuted, 0 not evaluated; …': every source's
+    claims counted apart, in the words of `OUTCOME_WORDS`."""
+    parts = []
+    for source in SOURCES:
+        n = counts([c for c in claims if c["source"] == source])
+        words = ", ".join(f"{n[st]} {w}" for st, w in zip(STATUSES, OUTCOME_WORDS[source],
+                                                          strict=True))
+        parts.append(f"{SOURCE_WORDS[source]}: {words}")
+    return "; ".join(parts)
+
+
 def markdown_table(reports):
     """All claims of all reports as one Markdown table, with a pass/fail count."""
     table = rows(reports)
     lines = ["| " + " | ".join(HEADER) + " |", "|" + "---|" * len(HEADER)]
     lines += ["| " + " | ".join(str(v).replace("|", "\\|") for v in row) + " |" for row in table]
-    n = counts([c for r in reports for c in r["claims"]])
-    return "\n".join(lines) + "\n\n" + ", ".join(f"{k} {s}" for s, k in n.items()) + "\n", n
+    claims = [c for r in reports for c in r["claims"]]
+    n = counts(claims)
+    return ("\n".join(lines) + "\n\n" + ", ".join(f"{k} {s}" for s, k in n.items()) + " ("
+            + source_counts(claims) + ")\n", n)
 
 
 def provenance_lines(reports):
@@ -103,9 +132,10 @@ def summary_markdown(reports):
     table, n = markdown_table(reports)
     text = "\n".join(
         ["# Validation of the paper's claims", "",
-         "Each row is one claim of Hoover & Hoover (2005), or one check of ours, tested against "
-         "this run's data. Per-figure details (with the measured numbers in full) are in the "
-         "JSON files beside this one.", "", table, "## Provenance", "",
+         "Each row is one claim tested against this run's data: of the paper (Hoover & Hoover "
+         "2005), of the literature as its authors state it (the work named), or a check of "
+         "ours. Per-figure details (with the measured numbers in full) are in the JSON files "
+         "beside this one.", "", table, "## Provenance", "",
          *provenance_lines(reports), ""])
     return text, n
 
@@ -114,8 +144,8 @@ def claim_line(claim):
     """One claim in words: its status, statement, what was measured, what was expected and
     the tolerance, and why, where its record says."""
     why = claim.get("details", {}).get("why")
-    return (f"**{claim['status']}** — {claim['claim']}: measured {_cell(claim['measured'])}; "
-            f"expected {claim['expected']} ({claim['tolerance']})"
+    return (f"**{claim['status']}** ({source_text(claim)}) — {claim['claim']}: measured "
+            f"{_cell(claim['measured'])}; expected {claim['expected']} ({claim['tolerance']})"
             + (f". **Why**: {why}" if why else ""))
 
 
@@ -134,12 +164,14 @@ def glance_table(reports):
 def findings_markdown(reports):
     """findings.md: what this run found, per figure — the counts at a glance, then every
     claim with its numbers and, where a claim fails or cannot decide, why."""
+    claims = [c for r in reports for c in r["claims"]]
     lines = ["# Findings of this run", "",
              "Generated from this run's validation reports (`results/reports/<figure>.json`), so "
-             "every number below is this run's. Each claim is one of Hoover & Hoover (2005) or "
-             "a check of ours (marked so in its statement); a claim the data cannot decide is "
-             "*not evaluated*, with the reason.", "", "## At a glance", "",
-             *glance_table(reports), ""]
+             "every number below is this run's. Each claim names its source: the paper (Hoover "
+             "& Hoover 2005), the literature as its authors state it (the work cited), or a "
+             "check of ours; a claim the data cannot decide is *not evaluated*, with the "
+             "reason.", "", "## At a glance", "", *glance_table(reports), "",
+             "By source: " + source_counts(claims) + ".", ""]
     for r in reports:
         lines += [f"## {r['figure']}", "", *(f"- {claim_line(c)}" for c in r["claims"]), ""]
     lines += ["## Provenance", "", *provenance_lines(reports), ""]
@@ -201,9 +233,10 @@ class Caption:
             return "No validation entry checks this figure."
         lines = [f"**Validation**: {counts(claims)[PASS]} of {len(claims)} claims pass "
                  f"({rst_text(', '.join(self.paths))}).", ""]
-        lines += [f"- **{c['status']}** — {rst_text(c['claim'], 200)}: measured "
-                  f"{rst_text(measured_text(c))}; expected {rst_text(c['expected'], 200)} "
-                  f"({rst_text(c['tolerance'], 100)})" for c in claims]
+        lines += [f"- **{c['status']}** ({rst_text(c['source'])}) — "
+                  f"{rst_text(c['claim'], 200)}: measured {rst_text(measured_text(c))}; "
+                  f"expected {rst_text(c['expected'], 200)} ({rst_text(c['tolerance'], 100)})"
+                  for c in claims]
         return "\n".join(lines) + "\n"
 
     def rst(self):
@@ -235,11 +268,13 @@ class Outcome:
                 rows.append([f"`{target}`_", *(str(n[s]) for s in STATUSES)])
         if not rows:
             return "No validation report has been made yet."
-        total = counts([c for r in found.values() for c in r["claims"]])
+        everything = [c for r in found.values() for c in r["claims"]]
+        total = counts(everything)
         rows.append(["**all**", *(f"**{total[s]}**" for s in STATUSES)])
         header = ["figure", *STATUSES]
         widths = [max(len(r[k]) for r in [header, *rows]) for k in range(len(header))]
         rule = "  ".join("=" * w for w in widths)
         lines = [rule, "  ".join(h.ljust(w) for h, w in zip(header, widths, strict=True)), rule]
         lines += ["  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)) for r in rows]
-        return "\n".join([*lines, rule]) + "\n"
+        return "\n".join([*lines, rule, "", rst_text(f"By source: {source_counts(everything)}.",
+                                                    600)]) + "\n"

@@ -90,6 +90,7 @@ def study(settings, drops=None, *, log=None):
     shape = (len(names), len(ratios), len(seeds))
     paired, change, error = np.zeros(shape), np.zeros(shape), np.zeros(shape)
     verdicts = np.empty(shape[:2], dtype=object)
+    pairs = np.zeros(shape[:2], dtype=bool)
     pressures = np.zeros(shape[:2])
     snapshots = None
     for a, kernel in enumerate(names):
@@ -101,8 +102,11 @@ def study(settings, drops=None, *, log=None):
             if spectra["rho"] is None:  # the lattice's residuals do not vanish: no theory
                 verdicts[a, r] = pressure.NOT_COMPUTED
             else:
-                _, negative, zero, _ = spectra["rho"][r]
+                (_, negative, zero, k), near = spectra["rho"][r]
                 verdicts[a, r] = pressure.verdict(negative, zero)
+                pairs[a, r] = bool(negative) and pressure.is_pairing(
+                    near, pressure.lowest_image_transform(kernel, settings.lattice, k,
+                                                          settings.h)[0])
             pressures[a, r] = pressure.pressure(rho_s, ratio * rho_s, settings.a_rho)
             for s, seed in enumerate(seeds):
                 paired[a, r, s], change[a, r, s], final, error[a, r, s] = run_point(
@@ -120,6 +124,7 @@ def study(settings, drops=None, *, log=None):
          "max_energy_error": (dims, error),
          "pressure": (dims[:2], pressures),
          "theory_verdict": (dims[:2], verdicts.astype(str)),
+         "theory_pairing": (dims[:2], pairs),
          "positions": (("kernel", "rho0_ratio", "particle", "xy"), snapshots)},
         coords={"kernel": names, "rho0_ratio": np.asarray(ratios, float), "seed": seeds,
                 "xy": ["x", "y"]})
@@ -132,6 +137,8 @@ def study(settings, drops=None, *, log=None):
         "pressure": ("P = a_rho rho_s^2 (rho_s - rho0)", "E l-2"),
         "theory_verdict": ("lattice dynamics of the same model: frozen, floppy, unstable",
                            "1"),
+        "theory_pairing": ("the same model's most negative mode is Dehnen & Aly's pairing "
+                           "(theory.pressure.is_pairing)", "1"),
         "positions": ("positions at the end of the first seed's run, wrapped into the "
                       "periodic box", "l"),
     })

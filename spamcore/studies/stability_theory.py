@@ -13,8 +13,8 @@ import xarray as xr
 from spamcore.core.lattices import cell_attributes
 from spamcore.core.potentials import POTENTIALS, Coefficients
 from spamcore.studies.stability import (
+    FLOPPY,
     NO_THEORY,
-    SOFT,
     STABLE,
     UNSTABLE,
     combination_label,
@@ -24,12 +24,23 @@ from spamcore.studies.stability import (
 from spamcore.theory import elastic, lattice_dynamics
 
 
-def ld_verdict(zero_modes, exponent):
-    """UNSTABLE with zero modes beyond the 2 translations; SOFT when the softest acoustic
-    branch goes as k² at Γ (exponent ≥ 1.5, or NaN for a zero branch); else STABLE."""
-    if zero_modes > 2:
+def ld_verdict(zero_modes, exponent, lowest=0.0):
+    """UNSTABLE with a negative mode (lowest nonzero eigenvalue < 0); FLOPPY with zero modes
+    beyond the 2 translations, or when the softest acoustic branch goes as k² at Γ (exponent
+    ≥ 1.5, or NaN for a zero branch); else STABLE."""
+    if lowest < 0:
         return UNSTABLE
-    return SOFT if not exponent < 1.5 else STABLE
+    if zero_modes > 2:
+        return FLOPPY
+    return FLOPPY if not exponent < 1.5 else STABLE
+
+
+def elastic_verdict(c44, c11, exact):
+    """STABLE for a relaxed C44 > 0, FLOPPY for C44 = 0 (within 1e-12 of C11), UNSTABLE for
+    C44 < 0; NO_THEORY where JᵀJ is not the Hessian."""
+    zero = 1e-12 * c11
+    verdict = np.where(c44 > zero, STABLE, np.where(c44 < -zero, UNSTABLE, FLOPPY))
+    return np.where(exact, verdict, NO_THEORY)
 
 
 def _kernel_map(lattices, combos, h_values, cells, *, kernel, coefficients, mass):
@@ -53,9 +64,9 @@ def _kernel_map(lattices, combos, h_values, cells, *, kernel, coefficients, mass
                 exps = lattice_dynamics.low_k_exponents(lat, kernel, h, co, mass)
                 slowest = np.nan if np.isnan(exps).any() else exps.max()  # softest branch
                 for d, label in enumerate(cells):
-                    zero[a, b, c, d] = lattice_dynamics.zero_modes(
-                        lat, cells[label][lat], kernel, h, co, mass)[0]
-                    ldv[a, b, c, d] = ld_verdict(zero[a, b, c, d], slowest)
+                    zero[a, b, c, d], lowest = lattice_dynamics.zero_modes(
+                        lat, cells[label][lat], kernel, h, co, mass)
+                    ldv[a, b, c, d] = ld_verdict(zero[a, b, c, d], slowest, lowest)
     return zero, ldv, c44, c11, exact
 
 
@@ -70,7 +81,7 @@ def theory_map(smap):
     maps = [_kernel_map(lattices, combos, h_values, smap.cells, kernel=k,
                         coefficients=smap.coefficients, mass=smap.mass) for k in smap.kernels]
     zero, ldv, c44, c11, exact = (np.array(part) for part in zip(*maps, strict=True))
-    evs = np.where(exact, np.where(c44 > 1e-12 * c11, STABLE, UNSTABLE), NO_THEORY)
+    evs = elastic_verdict(c44, c11, exact)
     dims = ("kernel", "lattice", "combination", "h")
     ds = xr.Dataset(
         {"zero_modes": ((*dims, "cell"), zero),

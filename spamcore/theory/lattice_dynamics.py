@@ -145,6 +145,27 @@ def _basis_separations(lattice, h):
     return out
 
 
+def nearest_neighbours(lattice):
+    """For each primitive basis site s: (sublattices t, separations r_j − r_s) of its nearest
+    neighbours, those within 1.01 of the bond b."""
+    return _basis_separations(lattice, 1.01 * lattices.lattice(lattice).nearest_neighbour_distance)
+
+
+def bond_approach(lattice, k, mode):
+    """How far a Bloch mode (polarisation `mode`, 2nb complex, at wavevector k) moves nearest
+    neighbours along their bond towards each other: the largest |b̂·(U_t e^{ik·d} − U_s)| over
+    the bonds d (sublattice t) of every basis site s, over the largest |U_s|.  2 for
+    neighbours moving straight at each other, 0 for a mode that moves them only across their
+    bonds (it changes no nearest-neighbour distance to first order)."""
+    u = np.asarray(mode).reshape(-1, 2)
+    largest = 0.0
+    for s, (t, sep) in enumerate(nearest_neighbours(lattice)):
+        du = u[t] * np.exp(1j * sep @ np.asarray(k))[:, None] - u[s]
+        bond = sep / np.hypot(sep[:, 0], sep[:, 1])[:, None]
+        largest = max(largest, float(np.abs(np.sum(du * bond, axis=1)).max()))
+    return largest / float(np.sqrt((np.abs(u) ** 2).sum(axis=1)).max())
+
+
 class InexactHessian(ValueError):
     """A perfect lattice on which a residual of the potential does not vanish: its Hessian
     is not JᵀJ (it would need Σ_i ξ_i ∇∇ξ_i, and for A and B the kernel's w⁗)."""

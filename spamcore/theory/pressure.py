@@ -15,12 +15,14 @@ Brillouin zone (Γ left out: its two translations are zero at every pressure), a
   is not J(k)ᴴJ(k)/m + the stress term (`lattice_dynamics.premise_failure`).
 """
 
+import functools
+
 import numpy as np
 import xarray as xr
 
 from spamcore import io
 from spamcore.core import lattices
-from spamcore.theory import lattice_dynamics
+from spamcore.theory import lattice_dynamics, transforms
 
 FROZEN, FLOPPY, UNSTABLE, NOT_COMPUTED = "frozen", "floppy", "unstable", "not computed"
 TOLERANCE = 1e-9  # |λ| ≤ TOLERANCE λ_max counts as zero (as lattice_dynamics.mode_count)
@@ -52,10 +54,44 @@ def spectrum_summary(eigenvalues, kvectors, tolerance=TOLERANCE):
             int((np.abs(eigenvalues) <= scale).sum()), kvectors[lowest])
 
 
+IMAGES = 2  # k + n₁b₁ + n₂b₂ with |n| ≤ IMAGES: the images where ŵ may be negative
+PAIRING_APPROACH = 0.5  # bond_approach from which a mode brings nearest neighbours together
+
+
+@functools.lru_cache(maxsize=65536)
+def _lowest_image_transform(kernel, lattice, k, h):
+    b = lattices.reciprocal_vectors(lattice)
+    n = np.array([(i, j) for i in range(-IMAGES, IMAGES + 1) for j in range(-IMAGES, IMAGES + 1)])
+    kh = np.hypot(*(np.array(k) + n @ b).T) * h
+    values = transforms.transform(kernel, kh)
+    return float(values.min()), float(kh[np.argmin(values)])
+
+
+def lowest_image_transform(kernel, lattice, k, h):
+    """min over the images k + G (|n| ≤ IMAGES) of ŵ(|k + G| h), and the |k + G| h there:
+    where a density wave of wavevector k meets the kernel's transform (computed once per
+    distinct point)."""
+    return _lowest_image_transform(str(kernel), str(lattice), tuple(map(float, k)), float(h))
+
+
+def is_pairing(approach, lowest_transform):
+    """Dehnen & Aly's pairing: an unstable mode that brings nearest neighbours together
+    (`lattice_dynamics.bond_approach` ≥ PAIRING_APPROACH) at a |k + G| where ŵ < 0."""
+    return bool(approach >= PAIRING_APPROACH and lowest_transform < 0)
+
+
+def unstable_mode_approach(lattice, dynamical, eigenvalues, kvectors):
+    """`lattice_dynamics.bond_approach` of the most negative mode of D(k): whether the
+    instability brings nearest neighbours together."""
+    k, branch = np.unravel_index(np.argmin(eigenvalues), eigenvalues.shape)
+    mode = np.linalg.eigh(dynamical[k])[1][:, branch]
+    return lattice_dynamics.bond_approach(lattice, kvectors[k], mode)
+
+
 def point_spectra(lattice, kernel, h, coefficients, ratios, *, potentials, points):
-    """{potential: [spectrum_summary per ρ0/ρ_s]} and ρ_s of one (lattice, kernel, h), with
-    D(k) = D₀(k) + a_ρ(ρ_s − ρ0) S(k) from S and D₀ computed once; None for a potential
-    whose residuals do not vanish on the lattice."""
+    """{potential: [(spectrum_summary, unstable_mode_approach) per ρ0/ρ_s]} and ρ_s of one
+    (lattice, kernel, h), with D(k) = D₀(k) + a_ρ(ρ_s − ρ0) S(k) from S and D₀ computed once;
+    None for a potential whose residuals do not vanish on the lattice."""
     k = zone_grid(lattice, points)
     rho_s = lattice_dynamics.site_density(lattice, kernel, h)
     s = lattice_dynamics.stress_matrices(lattice, k, kernel, h)
@@ -67,17 +103,25 @@ def point_spectra(lattice, kernel, h, coefficients, ratios, *, potentials, point
         except lattice_dynamics.InexactHessian:
             out[pot] = None
             continue
-        out[pot] = [spectrum_summary(np.linalg.eigvalsh(d0 + co.rho * rho_s * (1 - r) * s), k)
-                    for r in ratios]
+        out[pot] = [_spectrum(lattice, d0 + co.rho * rho_s * (1 - r) * s, k) for r in ratios]
     return out, rho_s
+
+
+def _spectrum(lattice, dynamical, kvectors):
+    ev = np.linalg.eigvalsh(dynamical)
+    summary = spectrum_summary(ev, kvectors)
+    approach = (unstable_mode_approach(lattice, dynamical, ev, kvectors) if summary[1] else
+                float("nan"))
+    return summary, approach
 
 
 def sweep(kernel_names, lattice_names, potentials, h_values, ratios, coefficients, *,
           zone_points=24):
     """Dataset over (kernel, lattice, potential, h, rho0_ratio): pressure, min_eigenvalue,
     negative_modes, zero_modes, unstable_k (component x, y; the wavevector of the smallest
-    eigenvalue, NaN where none is negative), unstable_kh (|unstable_k| h) and verdict; and
-    rho_s over (kernel, lattice, h)."""
+    eigenvalue, NaN where none is negative), unstable_kh (|unstable_k| h), verdict, and the
+    most negative mode's unstable_mode_approach and pairing; and rho_s over (kernel, lattice,
+    h)."""
     dims = ("kernel", "lattice", "potential", "h", "rho0_ratio")
     names, lats, pots = list(kernel_names), list(lattice_names), list(potentials)
     h_values, ratios = np.asarray(h_values, float), np.asarray(ratios, float)
@@ -85,6 +129,7 @@ def sweep(kernel_names, lattice_names, potentials, h_values, ratios, coefficient
     lowest, pressures = np.zeros(shape), np.zeros(shape)
     negative, zero = np.zeros(shape, np.int64), np.zeros(shape, np.int64)
     kvec = np.full((*shape, 2), np.nan)
+    approach, image = np.full(shape, np.nan), np.full(shape, np.nan)
     verdicts = np.empty(shape, dtype=object)
     rho_s = np.zeros(shape[:2] + shape[3:4])
     for a, kernel in enumerate(names):
@@ -100,18 +145,22 @@ def sweep(kernel_names, lattice_names, potentials, h_values, ratios, coefficient
                         lowest[idx], negative[idx], zero[idx] = np.nan, -1, -1
                         verdicts[idx] = NOT_COMPUTED
                         continue
-                    for r, (low, neg, nz, k) in enumerate(spectra[pot]):
+                    for r, ((low, neg, nz, k), near) in enumerate(spectra[pot]):
                         idx = (a, b, p, c, r)
                         lowest[idx], negative[idx], zero[idx] = low, neg, nz
                         verdicts[idx] = verdict(neg, nz)
                         if neg:
-                            kvec[idx] = k
+                            kvec[idx], approach[idx] = k, near
+                            image[idx] = lowest_image_transform(kernel, lat, k, h)[0]
     ds = xr.Dataset(
         {"pressure": (dims, pressures), "min_eigenvalue": (dims, lowest),
          "negative_modes": (dims, negative), "zero_modes": (dims, zero),
          "unstable_k": ((*dims, "component"), kvec),
          "unstable_kh": (dims, np.hypot(kvec[..., 0], kvec[..., 1]) * h_values[:, None]),
          "verdict": (dims, verdicts.astype(str)),
+         "unstable_mode_approach": (dims, approach),
+         "unstable_transform": (dims, image),
+         "pairing": (dims, (approach >= PAIRING_APPROACH) & (image < 0)),
          "rho_s": (("kernel", "lattice", "h"), rho_s)},
         coords={"kernel": names, "lattice": lats, "potential": pots, "h": h_values,
                 "rho0_ratio": ratios, "component": ["x", "y"]})
@@ -130,6 +179,15 @@ def sweep(kernel_names, lattice_names, potentials, h_values, ratios, coefficient
                     "modes), not computed (residuals that do not vanish on the lattice; "
                     "mode counts -1)", "1"),
         "rho_s": ("site density of the perfect lattice", "m l-2"),
+        "unstable_mode_approach": ("how far the most negative mode moves nearest neighbours "
+                                   "along their bonds, max |b.du| / max |u| (2: straight at "
+                                   "each other, 0: across; NaN: none negative)", "1"),
+        "unstable_transform": (f"min of the kernel transform w^(|k + G| h) over the images "
+                               f"(|n| <= {IMAGES}) of the unstable wavevector (NaN: none "
+                               "negative)", "1"),
+        "pairing": (f"Dehnen & Aly's pairing: the most negative mode brings nearest neighbours "
+                    f"together (approach >= {PAIRING_APPROACH:g}) at a |k + G| where w^ < 0",
+                    "1"),
     })
     ds["h"].attrs.update(long_name="range of the weight function", units="l")
     ds["rho0_ratio"].attrs.update(long_name="rho0 / rho_s (< 1: compression)", units="1")

@@ -56,3 +56,21 @@ rule stability_map:
         "../envs/spamcore.yaml"
     script:
         "../scripts/stability_map.py"
+
+
+# fig19, and fig7's claims: the MD points' amplitude sweeps, with the same model's theory.
+rule floppy_md:
+    input:
+        map="results/data/stability_map.nc",
+        md=dataset_paths(f"stability_md/{p}" for p in MAP_POINTS),
+        code=code("floppy_md.py"),
+    output:
+        "results/data/floppy_md.nc",
+    log:
+        log_path("floppy_md"),
+    benchmark:
+        benchmark_path("floppy_md")
+    conda:
+        "../envs/spamcore.yaml"
+    script:
+        "../scripts/floppy_md.py"

@@ -1,4 +1,5 @@
-"""fig7: the MD runs (all seeds) of one point of the stability map; each stops once melted."""
+"""fig7: the MD runs (every amplitude and seed) of one point of the stability map; each stops
+once melted."""
 
 from spamcore import jobs
 from spamcore.core import dynamics
@@ -9,14 +10,16 @@ args = snakemake.params.args
 point = args["point"]
 
 
-def seed_done(seed, melting_time, error, blew_up):
-    log.info("seed %d: melting time %s, max energy error %.3g%s", seed, melting_time, error,
+def run_done(scene, melting_time, doubling_time, error, blew_up):
+    log.info("amplitude %g, seed %d: doubling time %s, melting time %s, max energy error "
+             "%.3g%s", scene.displacement_rms, scene.seed, doubling_time, melting_time, error,
              f", blew up at step {blew_up}" if blew_up else "")
 
 
-ds = stability.md_point(point, args["scenes"], args["threshold"], log=seed_done,
-                        progress=lambda seed, scene: dynamics.progress_log(
-                            log, f"{point.name}/seed {seed}", scene.steps, scene.dt))
+ds = stability.md_point(point, args["scenes"], args["threshold"], log=run_done,
+                        progress=lambda scene: dynamics.progress_log(
+                            log, f"{point.name}/A {scene.displacement_rms:g}, seed {scene.seed}",
+                            scene.steps, scene.dt))
 jobs.save_dataset(ds, snakemake.output[0], args, snakemake.rule)
-log.info("verdict %s -> %s", stability.VERDICT_LABELS[ds.attrs["md_verdict"]],
-         snakemake.output[0])
+log.info("verdict %s (%s) -> %s", stability.VERDICT_LABELS[ds.attrs["md_verdict"]],
+         ds.attrs["md_why"], snakemake.output[0])
