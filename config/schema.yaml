@@ -59,6 +59,7 @@ properties:
       report_thresholds:
         description: further thresholds at which melting times are reported
         type: array
+        uniqueItems: true
         items: {type: number, exclusiveMinimum: 0}
         default: [0.1, 0.5, 1.0]
       stop_when_melted:
@@ -74,6 +75,7 @@ properties:
         properties:
           scenes:
             type: array
+            uniqueItems: true
             items: {type: string}
             default: [fig4, fig5, fig5_long]
           seeds:
@@ -85,6 +87,7 @@ properties:
           cells:
             type: array
             minItems: 1
+            uniqueItems: true
             items:
               type: array
               items: {type: integer, minimum: 1}
@@ -169,6 +172,7 @@ properties:
             items: {type: number, exclusiveMinimum: 0}
           a_curv:
             type: array
+            minItems: 1
             uniqueItems: true
             items: {type: number, exclusiveMinimum: 0}
           run: {$ref: "#/$defs/swept_run"}
@@ -186,6 +190,7 @@ properties:
       dts:
         type: array
         minItems: 2
+        uniqueItems: true
         items: {type: number, exclusiveMinimum: 0}
       duration: {type: number, exclusiveMinimum: 0}
       jump_duration: {type: number, exclusiveMinimum: 0}
@@ -275,6 +280,7 @@ properties:
       cost_h:
         type: array
         minItems: 1
+        uniqueItems: true
         items: {type: number, exclusiveMinimum: 0}
       cost_lattice: {$ref: "#/$defs/lattice"}
       cost_cells: {$ref: "#/$defs/cells"}

@@ -56,6 +56,14 @@ class Grid:
     def values(self):
         return np.linspace(self.min, self.max, self.count)
 
+    def holds(self, value, atol=1e-9):
+        """Whether value is one of the grid's values (to atol), without making the grid."""
+        if self.count == 1:
+            return abs(value - self.min) <= atol
+        step = (self.max - self.min) / (self.count - 1)
+        k = round((value - self.min) / step)
+        return 0 <= k < self.count and abs(self.min + k * step - value) <= atol
+
 
 @dataclass(frozen=True, kw_only=True)
 class Scene:
@@ -436,11 +444,60 @@ class Study:
 
 NAME = re.compile(r"[A-Za-z0-9_-]{1,64}")  # a scene or cell label: it becomes a file name
 INT64 = 2**63 - 1
+MIN_PARTICLES = 2  # of an MD box: random displacements of zero sum and given rms
+MAX_CELLS = 1e6  # a side of a periodic box, in cells: beyond it a "use at least" means nothing
+MAX_STEPS = 1e12  # steps of a duration: beyond it, a dt that cannot be meant
+
+
+# YAML 1.2's core schema (https://yaml.org/spec/1.2.2/#1032-tag-resolution), what a user
+# means: 1e-3 is a float, yes/no/on/off and 2001-12-14 are strings.  Two YAML 1.1 readings
+# that a user does not mean are refused rather than read either way.
+YAML12 = {
+    "tag:yaml.org,2002:null": r"~|null|Null|NULL|",
+    "tag:yaml.org,2002:bool": r"true|True|TRUE|false|False|FALSE",
+    "tag:yaml.org,2002:int": r"[-+]?(?:0|[1-9][0-9]*)|0o[0-7]+|0x[0-9a-fA-F]+",
+    "tag:yaml.org,2002:float": (r"[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?"
+                                r"|[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN)"),
+}
+YAML11_ONLY = {
+    "tag:spamcore,leading-zero": (
+        r"[-+]?0[0-9]+", "a number with a leading zero (YAML 1.1 reads 0301 as the octal "
+                         "193): write it without the zero, or quote it"),
+    "tag:spamcore,sexagesimal": (
+        r"[-+]?[0-9]+(?::[0-5]?[0-9])+(?:\.[0-9]*)?",
+        "a sexagesimal number (YAML 1.1 reads 11:06:40 as 40000): write the number, or "
+        "quote it"),
+}
+MAX_VALUES = 100_000  # values of a document, its aliases expanded (the default has ~1300)
+MAX_DEPTH = 32  # nesting of a document, its aliases expanded (the default's is 6)
 
 
 class StrictLoader(yaml.SafeLoader):
-    """Safe YAML that refuses a key given twice in one mapping (YAML keeps the last one
-    silently); keys merged in with `<<:` may still be overridden."""
+    """Safe YAML 1.2 (YAML12) that refuses what YAML 1.1 would read otherwise (YAML11_ONLY),
+    a key given twice in one mapping (YAML keeps the last one silently; keys merged in with
+    `<<:` may still be overridden), nesting deeper than MAX_DEPTH and a document whose
+    aliases expand to more than MAX_VALUES values or into themselves (`get_single_node`:
+    checked on the node graph, before anything is built)."""
+
+    yaml_implicit_resolvers = {}
+    depth = 0
+
+    def compose_node(self, parent, index):
+        self.depth += 1
+        try:
+            if self.depth > MAX_DEPTH:
+                raise yaml.composer.ComposerError(
+                    None, None, f"nested deeper than {MAX_DEPTH} levels",
+                    self.peek_event().start_mark)
+            return super().compose_node(parent, index)
+        finally:
+            self.depth -= 1
+
+    def get_single_node(self):
+        node = super().get_single_node()
+        if node is not None:
+            expanded_size(node)
+        return node
 
     def construct_mapping(self, node, deep=False):
         seen = set()
@@ -455,23 +512,149 @@ class StrictLoader(yaml.SafeLoader):
             seen.add(key_node.value)
         return super().construct_mapping(node, deep=deep)
 
+    def construct_yaml_int(self, node):
+        """Decimal, 0o octal or 0x hexadecimal (YAML 1.2; the sign and zeros YAML12 allows)."""
+        return int(self.construct_scalar(node), 0)
+
+    def construct_yaml_float(self, node):
+        value = self.construct_scalar(node).lower().replace(".inf", "inf").replace(".nan", "nan")
+        return float(value)
+
+    def construct_yaml11_only(self, node):
+        raise yaml.constructor.ConstructorError(
+            None, None, f"{node.value!r} is {YAML11_ONLY[node.tag][1]}", node.start_mark)
+
+
+for _tag, (_pattern, _) in YAML11_ONLY.items():
+    StrictLoader.add_implicit_resolver(_tag, re.compile(f"(?:{_pattern})$"), None)
+    StrictLoader.add_constructor(_tag, StrictLoader.construct_yaml11_only)
+for _tag, _pattern in YAML12.items():
+    StrictLoader.add_implicit_resolver(_tag, re.compile(f"(?:{_pattern})$"), None)
+StrictLoader.add_implicit_resolver("tag:yaml.org,2002:merge", re.compile(r"<<$"), ["<"])
+StrictLoader.add_constructor("tag:yaml.org,2002:int", StrictLoader.construct_yaml_int)
+StrictLoader.add_constructor("tag:yaml.org,2002:float", StrictLoader.construct_yaml_float)
+
+
+def expanded_size(root):
+    """The number of values of a composed YAML document with its aliases expanded (an alias
+    is the node it names, reached again); a ComposerError past MAX_VALUES or MAX_DEPTH, or
+    for an alias inside the value it names.  Each node is counted once and reused (aliases
+    only name earlier nodes), so the cost is the document's length, not its expansion."""
+    sizes, depths, open_nodes = {}, {}, set()
+
+    def visit(node):
+        if id(node) in sizes:
+            return
+        if id(node) in open_nodes:
+            raise yaml.composer.ComposerError(None, None, "an alias inside the value it names",
+                                              node.start_mark)
+        open_nodes.add(id(node))
+        children = [] if isinstance(node, yaml.ScalarNode) else (
+            [part for pair in node.value for part in pair]
+            if isinstance(node, yaml.MappingNode) else list(node.value))
+        for child in children:
+            visit(child)
+        open_nodes.discard(id(node))
+        sizes[id(node)] = 1 + sum(sizes[id(c)] for c in children)
+        depths[id(node)] = 1 + max((depths[id(c)] for c in children), default=0)
+        if sizes[id(node)] > MAX_VALUES or depths[id(node)] > MAX_DEPTH:
+            what = (f"more than {MAX_VALUES} values" if sizes[id(node)] > MAX_VALUES
+                    else f"deeper than {MAX_DEPTH} levels")
+            raise yaml.composer.ComposerError(None, None, f"its aliases expand to {what}",
+                                              node.start_mark)
+
+    visit(root)
+    return sizes[id(root)]
+
+
+def yaml_problem(source, err):
+    """The ConfigError of a YAMLError, naming the file's line and column."""
+    mark = getattr(err, "problem_mark", None)
+    where = f" line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+    problem = getattr(err, "problem", None) or str(err).splitlines()[0]
+    return ConfigError(f"config error at '{source}'{where}: not valid YAML ({problem})")
+
 
 def read_yaml(path):
-    """The YAML mapping at path; a ConfigError for a missing file, invalid YAML (with its
-    line and column), a key given twice, or a document that is not a mapping."""
+    """The YAML mapping at path (StrictLoader); a ConfigError for a file that is missing, a
+    folder, unreadable or not UTF-8, invalid YAML (with its line and column), or a document
+    that is not a mapping."""
     try:
-        document = yaml.load(Path(path).read_text(), Loader=StrictLoader)  # noqa: S506
+        text = Path(path).read_text(encoding="utf-8")
     except FileNotFoundError:
         raise refusal(path, "no such file") from None
+    except IsADirectoryError:
+        raise refusal(path, "is a folder, not a YAML file") from None
+    except UnicodeDecodeError as err:
+        raise refusal(path, f"is not UTF-8 text (byte {err.start})") from None
+    except OSError as err:
+        raise refusal(path, f"cannot be read ({err.strerror})") from None
+    try:
+        document = yaml.load(text, Loader=StrictLoader)  # noqa: S506
     except yaml.YAMLError as err:
-        mark = getattr(err, "problem_mark", None)
-        where = f" line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-        problem = getattr(err, "problem", None) or str(err).splitlines()[0]
-        raise ConfigError(f"config error at '{path}'{where}: not valid YAML ({problem})") from None
+        raise yaml_problem(path, err) from None
     if not isinstance(document, dict):
         what = "an empty file" if document is None else f"a {type(document).__name__}"
         raise refusal(path, f"must be a mapping of sections (key: value), got {what}")
     return document
+
+
+def scalar(text):
+    """A scalar as StrictLoader reads it unquoted ('0.5' is 0.5, 'lucy' stays a string)."""
+    loader = StrictLoader("")
+    try:
+        tag = loader.resolve(yaml.ScalarNode, text, (True, False))
+        return loader.construct_object(yaml.ScalarNode(tag, text))
+    finally:
+        loader.dispose()
+
+
+def command_line(values):
+    """Snakemake's `--config` values as a config: every section a mapping, its values read
+    as YAML scalars.  Snakemake reads `--config 'melting={threshold: 0.5}'` with YAML's
+    base schema, every value a string ('0.5'); this reads each as StrictLoader would in a
+    file.  A section that is not a mapping is refused, saying how to write one."""
+    def read(node, key):
+        if isinstance(node, dict):
+            return {k: read(v, f"{key}.{k}") for k, v in node.items()}
+        if isinstance(node, list):
+            return [read(v, f"{key}.{n}") for n, v in enumerate(node)]
+        if not isinstance(node, str):
+            return node
+        try:
+            return scalar(node)
+        except yaml.YAMLError as err:
+            raise refusal(key, f"(from --config) {getattr(err, 'problem', err)}") from None
+
+    out = {}
+    for section, value in values.items():
+        if not isinstance(value, dict):
+            raise refusal(section, f"--config gives {value!r}, not a mapping: write "
+                                   f"--config '{section}={{key: value, ...}}' (quoted)")
+        out[section] = read(value, section)
+    return out
+
+
+def overlaid(base, *overlays):
+    """base with each overlay laid over it in turn, mappings merged key by key and anything
+    else replaced, as Snakemake lays --configfile and --config over the config file."""
+    out = copy.deepcopy(base)
+    for overlay in overlays:
+        for key, value in overlay.items():
+            if isinstance(value, dict) and isinstance(out.get(key), dict):
+                out[key] = overlaid(out[key], value)
+            else:
+                out[key] = copy.deepcopy(value)
+    return out
+
+
+def layered(config_file, overlay_files=(), command_line_values=None):
+    """The raw config of a run: the config file (None: none, as with Snakemake's
+    --replace-workflow-config), each --configfile overlay and the --config values laid over
+    it, every file read with `read_yaml`."""
+    return overlaid({} if config_file is None else read_yaml(config_file),
+                    *map(read_yaml, overlay_files),
+                    command_line(dict(command_line_values or {})))
 
 
 def check_values(node, key=None):
@@ -633,10 +816,22 @@ def check_box(key, lattice, cells, h):
     lx, ly = lattices.lattice(lattice).cell
     nx, ny = cells
     if min(nx * lx, ny * ly) < 2 * h:
+        if 2 * h > MAX_CELLS * min(lx, ly):
+            raise refusal(key, f"h = {h:g} needs a box over {2 * h:.3g} long, more than "
+                               f"{MAX_CELLS:g} cells a side: no run holds that")
         need = lattices.cells_for_range(lattice, h)
         raise refusal(key, f"{nx} x {ny} {lattice} cells make a {nx * lx:.3g} x {ny * ly:.3g} "
                            f"box, shorter than 2h = {2 * h:g}; use at least {need[0]} x "
                            f"{need[1]} cells")
+
+
+def check_particles(key, lattice, cells):
+    """An MD box holds at least MIN_PARTICLES particles (random displacements of zero sum and
+    given rms need two; a thermostat's 2N − 2 degrees of freedom, one)."""
+    n = len(lattices.lattice(lattice).basis) * cells[0] * cells[1]
+    if n < MIN_PARTICLES:
+        raise refusal(key, f"{cells[0]} x {cells[1]} {lattice} cells hold {n} particle, fewer "
+                           f"than the {MIN_PARTICLES} a run needs")
 
 
 def check_stride(key, steps, stride):
@@ -649,17 +844,26 @@ def check_scene(key, scene):
     """Relations between a scene's keys: the stride divides the run, the box exceeds 2h."""
     check_stride(key, scene.steps, scene.stride)
     check_box(f"{key}.cells", scene.lattice, scene.cells, scene.h)
+    check_particles(f"{key}.cells", scene.lattice, scene.cells)
 
 
 def check_scene_names(key, names, scenes):
-    """Every name listed under key must be a scene of the config."""
+    """Every name listed under key must be a scene of the config (which may have none: then
+    both keys are named)."""
+    if names and not scenes:
+        raise refusal("scenes", f"the config has no scenes, but {key} names {list(names)}: "
+                                f"give them under scenes, or set {key}: []")
     for name in names:
         if name not in scenes:
             raise refusal(key, f"{name!r} is not a scene; scenes are {list(scenes)}")
 
 
 def check_divides(key, step, total, total_name):
-    """step must divide total (to round-off): `dynamics.whole_steps`, refused by key."""
+    """step must divide total (to round-off): `dynamics.whole_steps`, refused by key; a step
+    making more than MAX_STEPS steps of total is refused as such."""
+    if total / step > MAX_STEPS:
+        raise refusal(key, f"{step:g} makes {total / step:.3g} steps of {total_name} = "
+                           f"{total:g}, more than {MAX_STEPS:.0e}: no run takes that long")
     try:
         whole_steps(total, step, total_name)
     except ValueError as err:
@@ -700,14 +904,19 @@ def check_replicas(study):
         for cells in replicas.cells:
             check_box("melting.replicas.cells", study.scenes[name].lattice, cells,
                       study.scenes[name].h)
+            check_particles("melting.replicas.cells", study.scenes[name].lattice, cells)
 
 
 def check_accuracy_vs_cost(sweep, scenes):
     """The dt sweep's scenes exist and its time grid fits."""
     check_scene_names("accuracy_vs_cost.scenes", sweep.scenes, scenes)
     frame = sweep.frame_time
-    for dt in [*sweep.dts, sweep.reference_dt, 2 * sweep.reference_dt]:
-        check_divides("accuracy_vs_cost.dts", dt, frame, "frame_time")
+    steps = {**{f"dts.{k}": dt for k, dt in enumerate(sweep.dts)},
+             "reference_dt": sweep.reference_dt}
+    for key, dt in steps.items():
+        check_divides(f"accuracy_vs_cost.{key}", dt, frame, "frame_time")
+    check_divides("accuracy_vs_cost.reference_dt", 2 * sweep.reference_dt, frame,
+                  "frame_time (the reference's check runs at twice reference_dt)")
     check_divides("accuracy_vs_cost.frame_time", frame, sweep.duration, "duration")
     check_divides("accuracy_vs_cost.horizon", frame, sweep.horizon, "horizon")
     if sweep.horizon > sweep.duration:
@@ -717,8 +926,8 @@ def check_accuracy_vs_cost(sweep, scenes):
 def check_energy_conservation(study):
     """The scene is valid, and every dt (and the scene's) divides both durations."""
     check_scene("energy_conservation.scene", study.scene)
-    for dt in study.dts:
-        check_divides("energy_conservation.dts", dt, study.duration, "duration")
+    for k, dt in enumerate(study.dts):
+        check_divides(f"energy_conservation.dts.{k}", dt, study.duration, "duration")
     for name in ("duration", "jump_duration"):
         check_divides("energy_conservation.scene.dt", study.scene.dt, getattr(study, name),
                       name)
@@ -775,6 +984,10 @@ def check_liquid_surface(liquid):
                                                    f"sees the far surface), got {gap:g}")
     for key in ("equilibration", "production", "sample_time"):
         ratio = getattr(liquid, key) / liquid.dt
+        if not ratio <= MAX_STEPS:
+            raise refusal(f"liquid_surface.{key}", f"makes {ratio:.3g} steps of dt = "
+                                                   f"{liquid.dt:g}, more than {MAX_STEPS:.0e}: "
+                                                   "no run takes that long")
         if abs(ratio - round(ratio)) > 1e-9 * max(1.0, ratio) or round(ratio) < 1:
             raise refusal(f"liquid_surface.{key}", f"must be a whole number of steps dt = "
                                                    f"{liquid.dt:g}, got {getattr(liquid, key):g}")
@@ -806,19 +1019,63 @@ def check_stability_map(smap):
                                                      f"in order), got {list(md.amplitudes)}")
     check_subset("stability_map.md.kernel", [md.kernel], smap.kernels, "stability_map.kernels")
     check_subset("stability_map.md.a_curv", md.a_curv, smap.a_curv, "stability_map.a_curv")
-    grid = smap.h.values
-    if not np.isclose(grid, md.h, rtol=0, atol=1e-9).any():
+    if not smap.h.holds(md.h):
         raise refusal("stability_map.md.h", f"must be a value of the h grid (the theory "
                                             f"verdicts' h), got {md.h:g}; the grid holds "
-                                            f"{', '.join(f'{h:g}' for h in grid)}")
+                                            f"{smap.h.count} values from {smap.h.min:g} to "
+                                            f"{smap.h.max:g}")
     check_stride("stability_map.md.run", md.run.steps, md.run.stride)
     for label, per_lattice in smap.cells.items():
         for lat, cells in per_lattice.items():
             check_box(f"stability_map.cells.{label}.{lat}", lat, cells, md.h)
+            check_particles(f"stability_map.cells.{label}.{lat}", lat, cells)
+
+
+def coefficient_sets(node, key=""):
+    """(key, Coefficients) of every potential a Study's sections set, found by walking it."""
+    if isinstance(node, Coefficients):
+        yield key, node
+    elif dataclasses.is_dataclass(node):
+        for f in dataclasses.fields(node):
+            yield from coefficient_sets(getattr(node, f.name), f"{key}.{f.name}".lstrip("."))
+    elif isinstance(node, dict):
+        for name, value in node.items():
+            yield from coefficient_sets(value, f"{key}.{name}")
+
+
+def check_swept_terms(key, coefficients, labels, labels_key):
+    """Every term that one of the potential labels a study sweeps switches on has a nonzero
+    coefficient (else that label is another's potential under its name)."""
+    for label in labels:
+        on = Coefficients(1.0, 1.0, 1.0).switched(label)
+        for term in (t for t in ("rho", "grad", "curv") if getattr(on, t)):
+            if getattr(coefficients, term) == 0:
+                raise refusal(f"{key}.{term}", f"is 0, but {labels_key} sweeps {label}, which "
+                                               f"switches it on")
+
+
+def check_potentials(study):
+    """No potential with every term zero; no zero coefficient of a term a sweep switches on
+    (the map's and lattice dynamics' sweep every label; a_c the map's own list)."""
+    for key, coefficients in coefficient_sets(study):
+        if not any(coefficients.array()):
+            raise refusal(key, "every term is 0: the particles would not interact")
+    every = "every potential label (the section's sweep)"
+    check_swept_terms("lattice_dynamics.coefficients", study.lattice_dynamics.coefficients,
+                      POTENTIALS, every)
+    smap = study.stability_map
+    check_swept_terms("stability_map.coefficients", Coefficients(
+        smap.coefficients.rho, smap.coefficients.grad, 1.0), POTENTIALS, every)
+    for key in ("timestep_stability", "pressure_stability"):
+        section = getattr(study, key)
+        if section is not None:
+            check_swept_terms(f"{key}.coefficients", section.coefficients,
+                              section.potentials, f"{key}.potentials")
 
 
 def check(study):
     """Every relation between keys of a built Study; the first broken one is refused."""
+    check_potentials(study)
     check_grid("lattice_sums.h", study.lattice_sums.h)
     for name, scene in study.scenes.items():
         check_name("scenes", name)
@@ -844,6 +1101,7 @@ def check(study):
     pairing = study.pairing_md
     if pairing is not None:
         check_box("pairing_md.cells", pairing.lattice, pairing.cells, pairing.h)
+        check_particles("pairing_md.cells", pairing.lattice, pairing.cells)
         check_stride("pairing_md.run", pairing.run.steps, pairing.run.stride)
         surfaces = study.free_surfaces
         if pairing.drop_h and surfaces is not None and surfaces.drops.margin < 2 * max(

@@ -21,9 +21,22 @@ def setup_logging(log_path=None, threads=1):
 
 
 def save_dataset(ds, path, settings, rule):
-    """Write a Dataset atomically, with the provenance of `settings` (what made it)."""
+    """Write a Dataset atomically, with the provenance of `settings` (what made it); a
+    ValueError, and nothing written, for a run reported "ok" with a NaN (`check_finite`)."""
+    check_finite(ds, path)
     ds.attrs.update(provenance.provenance(settings, rule))
     io.write_dataset(ds, path)
+
+
+def check_finite(ds, path):
+    """A Dataset whose run says status "ok" holds no NaN, but where a variable's `nan_means`
+    attribute says what a NaN stands for (a melting time: not melted)."""
+    if ds.attrs.get("status") != "ok":
+        return
+    for name, var in ds.data_vars.items():
+        if var.dtype.kind == "f" and "nan_means" not in var.attrs and var.isnull().any():
+            raise ValueError(f"{path}: {name} holds NaN although the run's status is ok; "
+                             "not written")
 
 
 def save_figure(fig, paths, settings, rule):

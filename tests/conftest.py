@@ -1,5 +1,6 @@
 """Shared fixtures: a copy of the workflow in a temporary folder, run with a tiny config."""
 
+import copy
 import shutil
 import subprocess
 import sys
@@ -135,6 +136,16 @@ def copy_workflow(dest):
         else:
             shutil.copy2(src, dest / item)
     return dest
+
+
+def replaced(raw, keys, value):
+    """A copy of the config raw with the value at the path keys set to value."""
+    raw = copy.deepcopy(raw)
+    node = raw
+    for k in keys[:-1]:
+        node = node[k]
+    node[keys[-1]] = value
+    return raw
 
 
 def write_config(workdir, config):

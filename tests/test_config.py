@@ -7,7 +7,7 @@ import re
 
 import numpy as np
 import pytest
-from conftest import ROOT, TINY_CONFIG
+from conftest import ROOT, TINY_CONFIG, replaced
 
 from spamcore import config
 from spamcore.core import kernels
@@ -21,12 +21,7 @@ def _study(raw):
 
 
 def _with(keys, value):
-    raw = copy.deepcopy(TINY_CONFIG)
-    node = raw
-    for k in keys[:-1]:
-        node = node[k]
-    node[keys[-1]] = value
-    return raw
+    return replaced(TINY_CONFIG, keys, value)
 
 
 def test_the_tiny_config_builds_frozen_typed_objects():
@@ -122,13 +117,13 @@ BAD_CONFIGS = {
     "an unknown scene stops when melted": (("melting", "stop_when_melted"), ["fig9"],
                                            "melting.stop_when_melted"),
     "dt not dividing the frame time": (("accuracy_vs_cost", "dts"), [0.3, 0.1],
-                                       "accuracy_vs_cost.dts"),
+                                       "accuracy_vs_cost.dts.0"),
     "accuracy sweep of an unknown scene": (("accuracy_vs_cost", "scenes"), ["fig6"],
                                            "accuracy_vs_cost.scenes"),
     "horizon beyond the run": (("accuracy_vs_cost", "horizon"), 40.0,
                                "accuracy_vs_cost.horizon"),
     "energy dt not dividing the duration": (("energy_conservation", "dts"), [0.05, 0.3],
-                                            "energy_conservation.dts"),
+                                            "energy_conservation.dts.1"),
     "energy scene's dt not dividing the jump run": (("energy_conservation", "jump_duration"),
                                                     5.01, "energy_conservation.scene.dt"),
     "energy scene's stride not dividing its steps": (("energy_conservation", "scene",
@@ -228,6 +223,43 @@ BAD_CONFIGS = {
         "stability_map.cells.mine.triangular"),
     "a box for a lattice that is not in the registry": (
         ("stability_map", "cells", "few_k", "kagome"), [5, 5], "stability_map.cells.few_k"),
+    "a potential whose every term is 0": (("scenes", "fig4", "coefficients"),
+                                          {"rho": 0.0, "grad": 0.0},
+                                          "scenes.fig4.coefficients"),
+    "a zero coefficient of a term the section sweeps": (
+        ("timestep_stability", "coefficients"), {"rho": 0.0, "grad": 1.0, "curv": 1.0},
+        "timestep_stability.coefficients.rho"),
+    "a zero a_grad where every potential label is swept": (
+        ("lattice_dynamics", "coefficients"), {"rho": 1.0, "grad": 0.0},
+        "lattice_dynamics.coefficients.grad"),
+    "a one-particle scene": (("scenes", "fig4"), {**TINY_CONFIG["scenes"]["fig4"],
+                                                 "lattice": "square", "cells": [1, 1],
+                                                 "h": 0.5}, "scenes.fig4.cells"),
+    "a one-particle replica box": (("melting", "replicas", "cells"), [[1, 1]],
+                                   "melting.replicas.cells"),
+    "a time step twice in a list": (("energy_conservation", "dts"), [0.05, 0.05],
+                                    "energy_conservation.dts"),
+    "an h twice in cost_h": (("lattice_sum_convergence", "cost_h"), [2.0, 2.0],
+                             "lattice_sum_convergence.cost_h"),
+    "a kernel twice": (("lattice_sums", "kernels"), ["lucy", "lucy"], "lattice_sums.kernels"),
+    "a replica box twice": (("melting", "replicas", "cells"), [[4, 3], [4, 3]],
+                            "melting.replicas.cells"),
+    "a reported threshold twice": (("melting", "report_thresholds"), [0.1, 0.1],
+                                   "melting.report_thresholds"),
+    "a replica scene twice": (("melting", "replicas", "scenes"), ["fig4", "fig4"],
+                              "melting.replicas.scenes"),
+    "an empty list of map MD a_curv": (("stability_map", "md", "a_curv"), [],
+                                       "stability_map.md.a_curv"),
+    "an h of 1e308": (("scenes", "fig4", "h"), 1e308, "scenes.fig4.cells"),
+    "an h of 1e200": (("scenes", "fig4", "h"), 1e200, "scenes.fig4.cells"),
+    "a denormal time step in a list": (("energy_conservation", "dts"), [5e-324, 0.1],
+                                       "energy_conservation.dts.0"),
+    "a denormal scene time step": (("energy_conservation", "scene", "dt"), 5e-324,
+                                   "energy_conservation.scene.dt"),
+    "a denormal reference time step": (("accuracy_vs_cost", "reference_dt"), 5e-324,
+                                       "accuracy_vs_cost.reference_dt"),
+    "a reference dt whose double does not divide the frame": (
+        ("accuracy_vs_cost", "reference_dt"), 0.4, "accuracy_vs_cost.reference_dt"),
 }
 
 
@@ -238,7 +270,7 @@ def test_a_bad_config_is_refused_naming_the_key(case):
         _study(_with(keys, value))
     message = str(err.value)
     assert message.startswith(f"config error at '{named}': ")
-    assert "\n" not in message
+    assert "\n" not in message and len(message) < 400
 
 
 def test_a_lattice_left_out_of_a_box_label_takes_its_registry_box():
@@ -306,20 +338,28 @@ def test_json_nan_and_infinity_are_refused():
         _study(raw)
 
 
-def test_jobs_that_would_exceed_the_machine_are_warned_of():
+def test_jobs_of_hours_are_warned_of_and_jobs_beyond_the_memory_refused():
     from spamcore.studies import estimates
 
     study = _study(TINY_CONFIG)
-    assert estimates.warnings(study) == []
+    assert estimates.check(study) == []
     long = _with(("scenes", "fig5_long", "steps"), 400_000_000)
-    lines = estimates.warnings(_study(long))
+    lines = estimates.check(_study(long))
     assert len(lines) == 2 and all(ln.startswith("warning: job md_") for ln in lines)
     assert "md_scene fig5_long will take about" in lines[0] and "h on this machine" in lines[0]
+    assert "config key scenes.fig5_long" in lines[0]
+    memory = 24 * 2**30
     big = _with(("scenes", "fig4", "stride"), 1)
-    lines = estimates.warnings(_study(big), memory=2**20)
-    assert any("md_scene fig4 needs about" in ln and "a longer stride" in ln for ln in lines)
+    big["scenes"]["fig4"]["steps"] = int(0.75 * memory / estimates.frame_bytes(48, 1))
+    lines = estimates.check(_study(big), memory=memory)
+    assert any("md_scene fig4 needs about" in ln and "more than half" in ln for ln in lines)
+    big["scenes"]["fig4"]["steps"] *= 2
+    with pytest.raises(config.ConfigError, match=r"^config error at 'scenes.fig4': job md_scene "
+                                                 r"fig4 would need about .* GiB, more than"):
+        estimates.check(_study(big), memory=memory)
     hot = _with(("liquid_surface", "production"), 4e7)
-    lines = estimates.warnings(_study(hot))
+    hot["liquid_surface"]["sample_time"] = 4e5
+    lines = estimates.check(_study(hot), memory=memory)
     assert any("job liquid_drops will take about" in ln for ln in lines)
     assert sum(ln.startswith("warning: job liquid_surface_kernel") and "will take" in ln
                for ln in lines) == 2  # one per kernel

@@ -1,6 +1,7 @@
 """Optional sections are optional: for every section that config/README.md calls optional,
 the tiny config without it starts with no traceback, leaves out exactly the figures that need
-it, and names them in the start-up log; the tiny config without any of them runs."""
+it, and names them in the start-up log, or, where another section given needs it, is refused
+naming both; the tiny config without any of them runs."""
 
 import copy
 import re
@@ -9,7 +10,7 @@ import pytest
 from conftest import ROOT, TINY_CONFIG, copy_workflow, snakemake, write_config
 
 from spamcore import config
-from spamcore.report.figures import figures, left_out
+from spamcore.report.figures import check_needs, figures, left_out
 
 pytestmark = pytest.mark.workflow
 SCHEMA = config.read_yaml(ROOT / "config/schema.yaml")
@@ -52,9 +53,15 @@ def test_the_tiny_config_without_an_optional_section_starts_and_says_what_it_lea
     raw = without(TINY_CONFIG, key)
     write_config(work, raw)
     result = snakemake(work, "--dry-run", check=False)
-    assert result.returncode == 0, result.stderr[-2000:]
     assert "Traceback" not in result.stderr + result.stdout
     study = config.study(raw, SCHEMA)
+    try:
+        check_needs(study)
+    except config.ConfigError as err:  # a section given needs this one: both are named
+        assert result.returncode != 0 and str(err) in result.stderr
+        assert f"needs the {key} section" in str(err)
+        return
+    assert result.returncode == 0, result.stderr[-2000:]
     notes = left_out(study)
     assert notes, key  # every optional section makes a figure, or a part of one
     for line in notes:

@@ -149,7 +149,7 @@ BAD_CONFIGS = {  # each class of check once through Snakemake; every case: test_
     "scene name with a path separator": (("scenes", "../evil"), TINY_CONFIG["scenes"]["fig4"],
                                          "scenes"),
     "dt not dividing the frame time": (("accuracy_vs_cost", "dts"), [0.3, 0.1],
-                                       "accuracy_vs_cost.dts"),
+                                       "accuracy_vs_cost.dts.0"),
 }
 
 
@@ -281,6 +281,39 @@ def test_refused_run_leaves_earlier_results_untouched(tiny_run):
     finally:
         config_file.write_text(good)
     assert _snapshot(tiny_run / "results") == before
+
+
+def test_a_config_whose_job_would_exhaust_the_memory_never_reaches_its_outputs(tiny_run):
+    """Snakemake deletes a job's old outputs before it reruns the job; a lattice sum at
+    h = 150 (36 GiB of pair lists, a MemoryError inside the job) is refused at start-up, so
+    the good lattice_sums.nc is never deleted."""
+    before = _snapshot(tiny_run / "results")
+    config_file = tiny_run / "config/config.yaml"
+    good = config_file.read_text()
+    config = copy.deepcopy(TINY_CONFIG)
+    config["lattice_sums"]["h"] = {"min": 2.0, "max": 150.0, "count": 2}
+    try:
+        write_config(tiny_run, config)
+        line = _refusal(snakemake(tiny_run, "results/data/lattice_sums.nc", check=False))
+    finally:
+        config_file.write_text(good)
+    assert line.startswith("config error at 'lattice_sums.h': job lattice_sums would need")
+    assert _snapshot(tiny_run / "results") == before
+
+
+def test_yaml_and_command_line_values_are_read_as_a_user_means_them(workdir):
+    result = snakemake(workdir, "--dry-run", "--config", "melting={threshold: 0.5}")
+    assert "config error" not in result.stderr
+    line = _refusal(snakemake(workdir, "--dry-run", "--config", "melting={threshold: 0301}",
+                              check=False))
+    assert line.startswith("config error at 'melting.threshold': (from --config) '0301'")
+    text = (workdir / "config/config.yaml").read_text()
+    assert "    count: 31\n" in text  # lattice_sums.h.count
+    (workdir / "config/config.yaml").write_text(text.replace("    count: 31\n",
+                                                             "    count: 031\n", 1))
+    line = _refusal(snakemake(workdir, "--dry-run", check=False))
+    assert "'config/config.yaml' line" in line and "leading zero" in line
+    assert not (workdir / "results").exists()
 
 
 def test_a_scene_that_blows_up_stops_with_its_step_and_writes_nothing(workdir):

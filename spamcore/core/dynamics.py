@@ -162,6 +162,8 @@ def simulate(system, potential, integrator, dt, steps, stride, *, skin=None, blo
     e_start = kinetic + sum(energies)
 
     e_start += integrators.bath_energy(bath)
+    if not (np.isfinite(pos).all() and np.isfinite(vel).all() and np.isfinite(e_start)):
+        raise ValueError(f"the start is not finite (energy {e_start}): nothing to integrate")
 
     frames = [(0, pos.copy(), vel.copy(), kinetic, energies, integrators.bath_energy(bath))]
     rebuilds, status, failed = 1, integrators.OK, None

@@ -32,8 +32,12 @@ def random_displacements(n, rms, seed):
     """N random 2D displacements with zero sum and root-mean-square length exactly `rms`.
 
     Gaussian draws from numpy's default generator with `seed`; the mean is removed and the
-    set rescaled so that (1/N) Σ |δr_i|² = rms².
+    set rescaled so that (1/N) Σ |δr_i|² = rms²; at least two particles (one has no
+    displacement of zero sum but zero).
     """
+    if n < 2:
+        raise ValueError(f"random displacements of zero sum and rms {rms:g} need at least 2 "
+                         f"particles, got {n}")
     d = np.random.default_rng(seed).standard_normal((n, 2))
     d -= d.mean(axis=0)
     return d * (rms / np.sqrt(np.mean(np.sum(d**2, axis=1))))

@@ -20,6 +20,7 @@ for the start-up log.  To add a figure, add one `Figure(...)` to `REGISTRY`
 from dataclasses import dataclass, field, replace
 
 from spamcore.claims import listed
+from spamcore.config import refusal
 from spamcore.core import kernels
 from spamcore.core.analysis import ENERGY_TOLERANCE, NO_VERDICT_ENERGY_ERROR
 from spamcore.core.lattices import LATTICES
@@ -43,8 +44,9 @@ class Figure:
     """One figure (PNG and PDF at results/figures/<name>) and its validation report
     (results/reports/<name>.json); `plot` None: a validation table without a figure,
     `claims` None: a figure without claims.  `needs`: the config sections (dotted, e.g.
-    "stability_map.md") without which the figure is not made; `claims_need`: those without
-    which it is made without claims."""
+    "stability_map.md") without which the figure is not made, its own study's first (a
+    config that has it and lacks another is refused: `check_needs`); `claims_need`: those
+    without which it is made without claims."""
 
     name: str
     module: str
@@ -490,6 +492,19 @@ def _resolved(study):
                          f"{' or '.join(entry.missing(study, 'claims_need'))} section)")
         made.append(figure)
     return made, notes
+
+
+def check_needs(study):
+    """A ConfigError for a section given without another that its figure needs (fig16's
+    pressure_stability without kernel_transforms): its study would run for nothing."""
+    for entry in REGISTRY:
+        if callable(entry) or not entry.needs or not _section(study, entry.needs[0]):
+            continue
+        missing = entry.missing(study)
+        if missing:
+            raise refusal(entry.needs[0], f"needs the {' and '.join(missing)} section too "
+                                          f"({entry.name} is drawn from both): add it, or "
+                                          f"leave {entry.needs[0]} out")
 
 
 def figures(study):

@@ -122,6 +122,7 @@ def dataset(name, scene, run, thresholds, keep_positions=True):
     ds["time"].attrs.update(long_name="simulated time", units="t")
     ds["threshold"].attrs.update(long_name="melting threshold on rms_bond_change / b",
                                  units="1")
+    ds["melting_time"].attrs["nan_means"] = "not melted within the run"
     ds.attrs.update(scene_attributes(name, scene, run, b))
     return ds
 

@@ -30,6 +30,9 @@ from spamcore.theory import lattice_dynamics
 PAPER_CHOICE = ("rk4", 0.05)  # the paper's integrator and time step
 
 
+MAX_TRIES = 60  # runs of a bisection for the largest stable dt before it gives up
+
+
 def largest_frequency(scene):
     """ω_max = √(λ_max / m) of the Hessian of the scene's perfect lattice (stress-free ρ0)."""
     if scene.rho0 is not None:
@@ -46,7 +49,7 @@ def run_is_stable(start, potential, integrator, dt, steps, *, blowup, skin=None)
     return traj.status == "ok"
 
 
-def largest_stable_dt(is_stable, dt_start, rtol=0.005, max_tries=60):
+def largest_stable_dt(is_stable, dt_start, rtol=0.005, max_tries=MAX_TRIES):
     """(largest stable dt found, smallest unstable dt found, runs) for a monotone is_stable(dt).
 
     From dt_start, dt is doubled (or halved) until the boundary is bracketed, then the bracket

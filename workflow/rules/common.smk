@@ -9,7 +9,7 @@ from types import SimpleNamespace
 
 from spamcore import config as study_config
 from spamcore import sources
-from spamcore.report.figures import figures, left_out
+from spamcore.report.figures import check_needs, figures, left_out
 from spamcore.report.tables import Caption, Outcome
 from spamcore.studies import estimates, stability
 
@@ -32,21 +32,27 @@ refused(lambda: study_config.read_yaml(CONFIG_FILE))
 configfile: CONFIG_FILE
 
 
-# --configfile overlays: Snakemake itself refuses one that is not a YAML mapping (with its own
-# message, before this file runs); the rest (a key given twice, ...) is refused here, by name.
-for overlay in workflow.config_settings.configfiles:
-    refused(lambda: study_config.read_yaml(overlay))
-STUDY = refused(lambda: study_config.study(config, study_config.read_yaml(SCHEMA)))
+# The study is built from the files as spamcore.config reads them (YAML 1.2, every file alike),
+# not from Snakemake's `config`, which reads them as YAML 1.1 (0301 an octal 193): the config
+# file, each --configfile overlay and the --config values, laid over it in that order.  Snakemake
+# itself refuses an overlay that is no YAML mapping (with its own message, before this file runs).
+RAW_CONFIG = refused(
+    lambda: study_config.layered(
+        None if workflow.config_settings.replace_workflow_config else CONFIG_FILE,
+        workflow.config_settings.configfiles,
+        workflow.config_settings.config,
+    )
+)
+STUDY = refused(lambda: study_config.study(RAW_CONFIG, study_config.read_yaml(SCHEMA)))
+refused(lambda: check_needs(STUDY))
+# every job's time and memory, estimated before anything of the config's size is made
+for line in refused(lambda: estimates.check(STUDY)):
+    print(line, file=sys.stderr)
 FIGURES = figures(STUDY)
 PLOTTED = [name for name, f in FIGURES.items() if f.plot]
 VALIDATED = [name for name, f in FIGURES.items() if f.claims]
 MAP_POINTS = {p.name: p for p in stability.md_points(STUDY.stability_map)}
 REPLICAS = STUDY.melting.replicas
-for line in estimates.warnings(
-    STUDY,
-    {n: stability.md_scenes(STUDY.stability_map, p) for n, p in MAP_POINTS.items()},
-):
-    print(line, file=sys.stderr)
 for line in left_out(STUDY):
     print(f"not made: {line}", file=sys.stderr)
 
