@@ -80,6 +80,16 @@ def box_particles(lattice, h):
     return len(lattices.lattice(lattice).basis) * (2 * h / lx + 1) * (2 * h / ly + 1)
 
 
+def mean_box_pairs(lattice, grid):
+    """The mean over a Grid's h of the pairs within h in the box of `box_particles`:
+    nb πh²/2 (2h/lx + 1)(2h/ly + 1), a polynomial in h averaged term by term."""
+    lx, ly = map(float, lattices.lattice(lattice).cell)
+    nb = len(lattices.lattice(lattice).basis)
+    return nb * math.pi / 2 * (4 / (lx * ly) * mean_power(grid, 4)
+                               + 2 * (1 / lx + 1 / ly) * mean_power(grid, 3)
+                               + mean_power(grid, 2))
+
+
 def run_seconds(n, h, integrator, steps):
     """Time of `steps` steps of n particles: evaluations × n × πh² × SECONDS_PER_PAIR."""
     evaluations = integrators.integrator(integrator).evaluations * steps + 1
@@ -178,9 +188,9 @@ def lattice_sums_estimates(study):
     sums = study.lattice_sums
     runs = len(sums.kernels) * len(sums.lattices) * sums.h.count
     n_max = max(box_particles(lat, sums.h.max) for lat in sums.lattices)
-    mean_pairs = max(box_particles(lat, 1.0) for lat in sums.lattices) * math.pi / 2 * (
-        4 * mean_power(sums.h, 4) + 4 * mean_power(sums.h, 3) + mean_power(sums.h, 2))
-    return [Estimate("lattice_sums", "lattice_sums.h", runs * mean_pairs * SUM_SECONDS_PER_PAIR,
+    summed = len(sums.kernels) * sums.h.count * sum(mean_box_pairs(lat, sums.h)
+                                                    for lat in sums.lattices)
+    return [Estimate("lattice_sums", "lattice_sums.h", summed * SUM_SECONDS_PER_PAIR,
                      pairs(n_max, sums.h.max) * PAIR_LIST_BYTES + runs * POINT_BYTES,
                      f"{runs} lattice sums of up to {n_max:.3g} sites at h up to "
                      f"{sums.h.max:g}")]
@@ -200,7 +210,8 @@ def lattice_dynamics_estimates(study):
     ld = study.lattice_dynamics
     biggest, total = box_wavevectors(ld.cells)
     calls = len(ld.lattices) * len(POTENTIALS) * ld.h.count
-    path = ld.points_per_segment * 4
+    path = max(ld.points_per_segment * (len(lattices.lattice(lat).symmetry_path) - 1) + 1
+               for lat in ld.lattices)  # `lattice_dynamics.symmetry_path`'s wavevectors
     return [bloch_estimate("lattice_dynamics", "lattice_dynamics", ld.lattices, biggest,
                            mean_power(ld.h, 2), ld.h.max, calls=calls * total / biggest,
                            what=f"{calls} zero-mode counts of up to {biggest} wavevectors"),
