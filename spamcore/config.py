@@ -982,15 +982,8 @@ def check_liquid_surface(liquid):
         if gap < 2:
             raise refusal(f"liquid_surface.{key}", f"must be at least 2 (in h: no particle "
                                                    f"sees the far surface), got {gap:g}")
-    for key in ("equilibration", "production", "sample_time"):
-        ratio = getattr(liquid, key) / liquid.dt
-        if not ratio <= MAX_STEPS:
-            raise refusal(f"liquid_surface.{key}", f"makes {ratio:.3g} steps of dt = "
-                                                   f"{liquid.dt:g}, more than {MAX_STEPS:.0e}: "
-                                                   "no run takes that long")
-        if abs(ratio - round(ratio)) > 1e-9 * max(1.0, ratio) or round(ratio) < 1:
-            raise refusal(f"liquid_surface.{key}", f"must be a whole number of steps dt = "
-                                                   f"{liquid.dt:g}, got {getattr(liquid, key):g}")
+    for key in ("equilibration", "production", "sample_time"):  # as `liquid.thermostatted`
+        check_divides(f"liquid_surface.{key}", liquid.dt, getattr(liquid, key), key)
     if liquid.production / liquid.sample_time < 2 * liquid.blocks:
         raise refusal("liquid_surface.blocks", f"needs at least two samples per block: "
                                                f"{liquid.blocks} blocks of "

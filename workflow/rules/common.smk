@@ -26,16 +26,12 @@ def refused(read):
         sys.exit(str(err))
 
 
-refused(lambda: study_config.read_yaml(CONFIG_FILE))
-
-
-configfile: CONFIG_FILE
-
-
 # The study is built from the files as spamcore.config reads them (YAML 1.2, every file alike),
 # not from Snakemake's `config`, which reads them as YAML 1.1 (0301 an octal 193): the config
-# file, each --configfile overlay and the --config values, laid over it in that order.  Snakemake
-# itself refuses an overlay that is no YAML mapping (with its own message, before this file runs).
+# file, each --configfile overlay and the --config values, laid over it in that order.  Read
+# before the `configfile:` directive, so that a bad config file is refused here, in one line,
+# rather than by Snakemake's own reading.  Snakemake itself refuses an overlay that is no YAML
+# mapping (with its own message, before this file runs).
 RAW_CONFIG = refused(
     lambda: study_config.layered(
         None if workflow.config_settings.replace_workflow_config else CONFIG_FILE,
@@ -43,6 +39,11 @@ RAW_CONFIG = refused(
         workflow.config_settings.config,
     )
 )
+
+
+configfile: CONFIG_FILE
+
+
 STUDY = refused(lambda: study_config.study(RAW_CONFIG, study_config.read_yaml(SCHEMA)))
 refused(lambda: check_needs(STUDY))
 # every job's time and memory, estimated before anything of the config's size is made
