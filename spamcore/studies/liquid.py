@@ -200,6 +200,15 @@ def _equimolar_radius(sorted_radii, masses):
     return float(np.sqrt(masses.sum() / (np.pi * rho_in)))
 
 
+def progress_logs(logger, liquid, what):
+    """The `progress` argument of the runs below: for the run it names, a
+    `dynamics.progress_log` of its production steps (the part that is sampled), labelled
+    "<what>, <run>"."""
+    steps = dynamics.whole_steps(liquid.production, liquid.dt, "production")
+    return lambda name: dynamics.progress_log(logger, f"{what}, {name}", steps, liquid.dt,
+                                              "extended energy error")
+
+
 def slab_sweep(liquid, kernel, progress=None):
     """Dataset of one kernel's slabs over (a_grad, temperature) of a `LiquidSurface` setting,
     with the profile over y."""

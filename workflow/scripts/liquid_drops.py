@@ -1,14 +1,11 @@
 """fig20: thermostatted drops of several radii: the pressure inside (Laplace's law)."""
 
 from spamcore import jobs
-from spamcore.core import dynamics
 from spamcore.studies import liquid
 
 log = jobs.setup_logging(snakemake.log[0])
 setting = snakemake.params.args["liquid"]
-steps = dynamics.whole_steps(setting.production, setting.dt, "production")
-ds = liquid.drops_study(setting, progress=lambda name: dynamics.progress_log(
-    log, f"drop, {name}", steps, setting.dt, "extended energy error"))
+ds = liquid.drops_study(setting, progress=liquid.progress_logs(log, setting, "drop"))
 jobs.save_dataset(ds, snakemake.output[0], snakemake.params.args, snakemake.rule)
 log.info("%d drops, R %s -> %s", ds.sizes["drop"],
          ", ".join(f"{r:.3g}" for r in ds.radius.values), snakemake.output[0])
