@@ -96,10 +96,14 @@ def run_seconds(n, h, integrator, steps):
     return evaluations * 2 * pairs(n, h) * SECONDS_PER_PAIR
 
 
+def force_bytes(n, h, skin=0.0):
+    """A force evaluation's memory: the pair list (range h + skin) and the force scratch."""
+    return pairs(n, h + skin) * PAIR_LIST_BYTES + pairs(n, h) * FORCE_BYTES_PER_PAIR
+
+
 def md_bytes(n, h, skin, frames):
-    """An MD run's peak: its pair list (range h + skin), the force scratch and its frames."""
-    return (pairs(n, h + skin) * PAIR_LIST_BYTES + pairs(n, h) * FORCE_BYTES_PER_PAIR
-            + frame_bytes(n, frames))
+    """An MD run's peak: its forces' memory (`force_bytes`) and its frames."""
+    return force_bytes(n, h, skin) + frame_bytes(n, frames)
 
 
 def frame_bytes(n, frames):
@@ -293,7 +297,7 @@ def lattice_sum_convergence_estimates(study):
     timed = len(study.lattice_sums.kernels) * len(conv.cost_h)
     return [Estimate("lattice_sum_convergence", "lattice_sum_convergence.cost_cells",
                      timed * FORCE_TIMING_SECONDS,
-                     pairs(n, h) * (PAIR_LIST_BYTES + FORCE_BYTES_PER_PAIR),
+                     force_bytes(n, h),
                      f"{timed} timed force evaluations of {n} particles")]
 
 
@@ -306,7 +310,7 @@ def free_surfaces_estimates(study):
     relaxations = len(st.a_grad) * st.starts * 2  # the slab and one twice as thick
     seconds = relaxations * RELAXATION_EVALUATIONS * sum(2 * pairs(1.5 * n, h) * SECONDS_PER_PAIR
                                                          for n, h in slabs)
-    peak = max(pairs(2 * n, h) for n, h in slabs) * (PAIR_LIST_BYTES + FORCE_BYTES_PER_PAIR)
+    peak = max(force_bytes(2 * n, h) for n, h in slabs)
     out = [Estimate(f"surface_tension_kernel {kernel}", "free_surfaces.surface_tension",
                     seconds, peak, f"{len(slabs) * relaxations} relaxations of up to "
                                    f"{2 * max(n for n, _ in slabs):.3g} particles")
@@ -321,7 +325,7 @@ def free_surfaces_estimates(study):
     out.append(Estimate("laplace", "free_surfaces.laplace.radii",
                         sum(RELAXATION_EVALUATIONS * 2 * pairs(n, lap.h) * SECONDS_PER_PAIR
                             for n in discs),
-                        pairs(max(discs), lap.h) * (PAIR_LIST_BYTES + FORCE_BYTES_PER_PAIR),
+                        force_bytes(max(discs), lap.h),
                         f"{len(discs)} relaxed discs of up to {max(discs):.0f} particles"))
     return out
 
